@@ -1,0 +1,1 @@
+# numbered examples, compiled by the build

@@ -1,0 +1,14 @@
+#!/usr/bin/env bash
+# Installs the Debian 12 packages predik needs, only those that are missing.
+set -euo pipefail
+pkgs=(g++ meson ninja-build pkg-config libeigen3-dev libboost-dev libceres-dev doctest-dev
+      liburdfdom-dev libnlopt-cxx-dev libcli11-dev libfmt-dev nlohmann-json3-dev
+      gnuplot-nox libbenchmark-dev liborocos-kdl-dev)
+missing=()
+for p in "${pkgs[@]}"; do dpkg -s "$p" >/dev/null 2>&1 || missing+=("$p"); done
+if ((${#missing[@]})); then
+  echo "predik: installing ${missing[*]}" >&2
+  sudo_cmd=""; [ "$(id -u)" -ne 0 ] && sudo_cmd="sudo"
+  $sudo_cmd apt-get update -qq
+  DEBIAN_FRONTEND=noninteractive $sudo_cmd apt-get install -y -qq --no-install-recommends "${missing[@]}" >&2
+fi

@@ -1,0 +1,29 @@
+#!/usr/bin/env bash
+# The test command: installs what is missing, builds, runs every test suite
+# twice (optimized with assertions, then AddressSanitizer + UBSan), and prints
+# one closing line "N passed, N failed".
+set -uo pipefail
+root=$(cd "$(dirname "$0")/.." && pwd)
+cd "$root"
+bash scripts/deps.sh || exit 1
+jobs=$(nproc)
+passed=0; failed=0
+run_suite() {  # name, build dir, meson setup args...
+  local name=$1 dir=$2; shift 2
+  if [ ! -f "$dir/build.ninja" ]; then
+    meson setup "$dir" "$@" >/dev/null || { echo "meson setup failed for $name"; failed=$((failed + 1)); return; }
+  fi
+  ninja -C "$dir" -j "$jobs" >"$dir/build.out" 2>&1 || { tail -50 "$dir/build.out"; echo "build failed for $name"; failed=$((failed + 1)); return; }
+  meson test -C "$dir" --print-errorlogs --num-processes "$jobs" --timeout-multiplier 4 | tee "$dir/test.out"
+  local ok fail
+  ok=$(grep -E '^Ok:' "$dir/test.out" | awk '{print $2}'); fail=$(grep -E '^(Fail|Timeout|Unexpected Pass):' "$dir/test.out" | awk '{s += $NF} END {print s + 0}')
+  echo "[$name] ${ok:-0} test programs passed, ${fail:-0} failed"
+  passed=$((passed + ${ok:-0})); failed=$((failed + ${fail:-0}))
+}
+run_suite release build-test -Dbuildtype=debugoptimized -Db_ndebug=false
+if [ "${PREDIK_SKIP_SANITIZERS:-0}" != 1 ]; then
+  ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
+    run_suite sanitizers build-asan -Dbuildtype=debugoptimized -Db_ndebug=false -Db_sanitize=address,undefined -Db_lundef=false -Dcli=true -Dexamples=false
+fi
+echo "$passed passed, $failed failed"
+[ "$failed" -eq 0 ]

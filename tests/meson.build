@@ -1,0 +1,12 @@
+doctest_dep = dependency('doctest')
+ceres_inc = declare_dependency(include_directories: include_directories('/usr/include'))  # ceres/jet.h is header-only
+test_main = static_library('test_main', 'main.cpp', dependencies: doctest_dep)
+test_deps = [predik_dep, doctest_dep]
+test_args = ['-DPREDIK_SHARED_DIR="' + shared_dir + '"', '-DPREDIK_SOURCE_DIR="' + meson.project_source_root() + '"']
+
+# One fragment per layer; each defines its own test executables.
+subdir('kinematics')
+subdir('urdf')
+subdir('qp')
+subdir('ik')
+subdir('retarget')
