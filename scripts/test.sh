@@ -15,8 +15,11 @@ run_suite() {  # name, build dir, meson setup args...
   fi
   ninja -C "$dir" -j "$jobs" >"$dir/build.out" 2>&1 || { tail -50 "$dir/build.out"; echo "build failed for $name"; failed=$((failed + 1)); return; }
   meson test -C "$dir" --print-errorlogs --num-processes "$jobs" --timeout-multiplier 4 | tee "$dir/test.out"
-  local ok fail
-  ok=$(grep -E '^Ok:' "$dir/test.out" | awk '{print $2}'); fail=$(grep -E '^(Fail|Timeout|Unexpected Pass):' "$dir/test.out" | awk '{s += $NF} END {print s + 0}')
+  local rc=${PIPESTATUS[0]} ok fail
+  # meson's summary: "Ok: N", "Expected Fail: N" count as passed; "Fail", "Timeout", "Unexpected Pass" as failed.
+  ok=$(grep -E '^(Ok|Expected Fail):' "$dir/test.out" | awk '{s += $NF} END {print s + 0}')
+  fail=$(grep -E '^(Fail|Timeout|Unexpected Pass):' "$dir/test.out" | awk '{s += $NF} END {print s + 0}')
+  if [ "$rc" -ne 0 ] && [ "$fail" -eq 0 ]; then fail=1; fi
   echo "[$name] ${ok:-0} test programs passed, ${fail:-0} failed"
   passed=$((passed + ${ok:-0})); failed=$((failed + ${fail:-0}))
 }
