@@ -15,12 +15,18 @@
 /// `q = multiplier * q_master + offset` and owns no coordinate; a fixed joint
 /// owns none either.
 
+#include <cmath>
 #include <cstddef>
 #include <limits>
 #include <optional>
 #include <stdexcept>
 #include <string>
+#include <string_view>
+#include <type_traits>
+#include <unordered_map>
 #include <vector>
+
+#include <Eigen/Core>
 
 #include "predik/spatial/transform.hpp"
 
@@ -61,6 +67,221 @@ template <class Scalar>
 struct TreeLink {
   std::string name;
   int parent_joint = -1;   ///< -1 for the root link
+};
+
+/// Runtime kinematic tree (Model). Build with add_link / add_joint, then
+/// finalize(); afterwards the model is constant.
+template <class Scalar_>
+class KinematicTree {
+ public:
+  using Scalar = Scalar_;
+  static constexpr int NV = Eigen::Dynamic;
+  using VectorX = Eigen::Matrix<Scalar, Eigen::Dynamic, 1>;
+  using Vector3 = Eigen::Matrix<Scalar, 3, 1>;
+  using Jacobian = Eigen::Matrix<Scalar, 6, Eigen::Dynamic>;
+  using FrameIndex = std::size_t;
+
+  /// Adds a link; the first one is the root. Returns its index.
+  std::size_t add_link(std::string name) {
+    finalized_ = false;
+    for (const auto& l : links_)
+      if (l.name == name) throw std::invalid_argument("duplicate link name '" + name + "'");
+    links_.push_back(TreeLink<Scalar>{std::move(name), -1});
+    return links_.size() - 1;
+  }
+
+  /// Adds a joint between two existing links; normalizes a non-unit axis.
+  /// Returns its index in joints().
+  std::size_t add_joint(TreeJoint<Scalar> joint) {
+    using std::isfinite;
+    using std::sqrt;
+    const std::string& n = joint.name;
+    auto fail = [&](const std::string& why) {
+      throw std::invalid_argument("joint '" + n + "': " + why);
+    };
+    for (const auto& j : joints_)
+      if (j.name == n) fail("duplicate joint name");
+    if (joint.parent_link >= links_.size())
+      fail("parent link index " + std::to_string(joint.parent_link) + " does not exist");
+    if (joint.child_link >= links_.size())
+      fail("child link index " + std::to_string(joint.child_link) + " does not exist");
+    if (joint.child_link == joint.parent_link) fail("parent and child are the same link '" + links_[joint.child_link].name + "'");
+    if (joint.child_link == 0) fail("child is the root link '" + links_[0].name + "'");
+    if (links_[joint.child_link].parent_joint >= 0)
+      fail("child link '" + links_[joint.child_link].name + "' already has parent joint '" +
+           joints_[static_cast<std::size_t>(links_[joint.child_link].parent_joint)].name + "'");
+    for (int i = 0; i < 3; ++i) {
+      if (!finite(joint.axis[i])) fail("non-finite axis");
+      if (!finite(joint.placement.p[i])) fail("non-finite placement");
+      for (int k = 0; k < 3; ++k)
+        if (!finite(joint.placement.R(i, k))) fail("non-finite placement");
+    }
+    if (joint.type != JointType::fixed) {
+      const Scalar norm = sqrt(joint.axis.squaredNorm());
+      if (!(as_double(norm) > 1e-12)) fail("zero axis");
+      joint.axis /= norm;
+    }
+    joint.coordinate = -1;
+    const std::size_t index = joints_.size();
+    links_[joint.child_link].parent_joint = static_cast<int>(index);
+    joints_.push_back(std::move(joint));
+    finalized_ = false;
+    return index;
+  }
+
+  /// Checks mimic couplings and reachability, assigns coordinates in insertion
+  /// order and computes the topological order (parents before children).
+  void finalize() {
+    if (links_.empty()) throw std::invalid_argument("kinematic tree has no link");
+    for (std::size_t i = 0; i < joints_.size(); ++i) {
+      auto& j = joints_[i];
+      if (!j.mimic) continue;
+      const std::size_t m = j.mimic->master;
+      if (m >= joints_.size())
+        throw std::invalid_argument("joint '" + j.name + "': mimic master index " + std::to_string(m) + " does not exist");
+      if (m == i) throw std::invalid_argument("joint '" + j.name + "': mimics itself");
+      if (j.type == JointType::fixed)
+        throw std::invalid_argument("joint '" + j.name + "': a fixed joint cannot be a mimic joint");
+      if (joints_[m].type == JointType::fixed)
+        throw std::invalid_argument("joint '" + j.name + "': mimic master '" + joints_[m].name + "' is fixed");
+      if (joints_[m].mimic)
+        throw std::invalid_argument("joint '" + j.name + "': mimic master '" + joints_[m].name +
+                                    "' is itself a mimic joint (chains or cycles are not supported)");
+      if (!finite(j.mimic->multiplier) || !finite(j.mimic->offset))
+        throw std::invalid_argument("joint '" + j.name + "': non-finite mimic multiplier or offset");
+    }
+    // reachability: walk each link up to the root
+    for (std::size_t l = 1; l < links_.size(); ++l)
+      if (links_[l].parent_joint < 0)
+        throw std::invalid_argument("link '" + links_[l].name + "' is not reachable from the root link '" + links_[0].name + "'");
+    // topological order: BFS from the root over the child lists
+    std::vector<std::vector<std::size_t>> children(links_.size());
+    for (std::size_t i = 0; i < joints_.size(); ++i) children[joints_[i].parent_link].push_back(i);
+    topo_.clear();
+    std::vector<std::size_t> frontier{0};
+    std::vector<char> seen(links_.size(), 0);
+    seen[0] = 1;
+    while (!frontier.empty()) {
+      std::vector<std::size_t> next;
+      for (std::size_t l : frontier)
+        for (std::size_t ji : children[l]) {
+          const std::size_t c = joints_[ji].child_link;
+          if (seen[c]) continue;
+          seen[c] = 1;
+          topo_.push_back(ji);
+          next.push_back(c);
+        }
+      frontier.swap(next);
+    }
+    for (std::size_t l = 0; l < links_.size(); ++l)
+      if (!seen[l])
+        throw std::invalid_argument("link '" + links_[l].name + "' is not reachable from the root link '" + links_[0].name +
+                                    "' (loop?)");
+    int c = 0;
+    for (auto& j : joints_) j.coordinate = (j.type != JointType::fixed && !j.mimic) ? c++ : -1;
+    nv_ = c;
+    // a coordinate for each joint (mimic: the master's) and a multiplier
+    coord_of_joint_.assign(joints_.size(), -1);
+    for (std::size_t i = 0; i < joints_.size(); ++i) {
+      const auto& j = joints_[i];
+      if (j.type == JointType::fixed) continue;
+      coord_of_joint_[i] = j.mimic ? joints_[j.mimic->master].coordinate : j.coordinate;
+    }
+    // ancestors chain: for each link, the parent link's index (or -1)
+    parent_link_of_.assign(links_.size(), -1);
+    for (std::size_t l = 1; l < links_.size(); ++l)
+      parent_link_of_[l] = static_cast<int>(joints_[static_cast<std::size_t>(links_[l].parent_joint)].parent_link);
+    depth_max_ = 0;
+    for (std::size_t l = 0; l < links_.size(); ++l) {
+      std::size_t d = 0;
+      for (int a = static_cast<int>(l); a > 0; a = parent_link_of_[static_cast<std::size_t>(a)]) ++d;
+      depth_max_ = d > depth_max_ ? d : depth_max_;
+    }
+    finalized_ = true;
+  }
+
+  bool finalized() const { return finalized_; }
+  const std::vector<TreeLink<Scalar>>& links() const { return links_; }
+  const std::vector<TreeJoint<Scalar>>& joints() const { return joints_; }
+  /// Joint indices, parents before children (set by finalize()).
+  const std::vector<std::size_t>& topological_order() const { return topo_; }
+  /// Coordinate that drives joint i (the master's for a mimic joint), -1 for fixed.
+  int driving_coordinate(std::size_t joint) const { return coord_of_joint_[joint]; }
+  /// Parent link of link l, -1 for the root.
+  int parent_link(std::size_t link) const { return parent_link_of_[link]; }
+  /// Largest number of joints between the root and a link.
+  std::size_t max_depth() const { return depth_max_; }
+
+  Eigen::Index nv() const { return nv_; }
+  std::size_t num_frames() const { return links_.size(); }
+
+  std::vector<std::string> joint_names() const {
+    std::vector<std::string> names;
+    for (const auto& j : joints_)
+      if (j.coordinate >= 0) names.push_back(j.name);
+    return names;
+  }
+
+  /// Index of a link frame; throws std::invalid_argument("unknown frame 'X'").
+  std::size_t frame_index(std::string_view link_name) const {
+    for (std::size_t l = 0; l < links_.size(); ++l)
+      if (links_[l].name == link_name) return l;
+    throw std::invalid_argument("unknown frame '" + std::string(link_name) + "'");
+  }
+
+  VectorX position_lower() const { return per_coordinate([](const JointLimits<Scalar>& l) { return l.lower; }); }
+  VectorX position_upper() const { return per_coordinate([](const JointLimits<Scalar>& l) { return l.upper; }); }
+  VectorX velocity_limit() const { return per_coordinate([](const JointLimits<Scalar>& l) { return l.velocity; }); }
+  VectorX acceleration_limit() const {
+    return per_coordinate([](const JointLimits<Scalar>& l) { return l.acceleration; });
+  }
+
+  template <class Other>
+  KinematicTree<Other> cast() const {
+    KinematicTree<Other> out;
+    for (const auto& l : links_) out.add_link(l.name);
+    for (const auto& j : joints_) {
+      TreeJoint<Other> o;
+      o.name = j.name;
+      o.type = j.type;
+      o.axis = j.axis.template cast<Other>();
+      o.parent_link = j.parent_link;
+      o.child_link = j.child_link;
+      o.placement = j.placement.template cast<Other>();
+      o.limits = JointLimits<Other>{Other(j.limits.lower), Other(j.limits.upper), Other(j.limits.velocity),
+                                    Other(j.limits.acceleration), Other(j.limits.effort)};
+      if (j.mimic) o.mimic = MimicCoupling<Other>{j.mimic->master, Other(j.mimic->multiplier), Other(j.mimic->offset)};
+      out.add_joint(std::move(o));
+    }
+    if (finalized_) out.finalize();
+    return out;
+  }
+
+ private:
+  template <class S>
+  static double as_double(const S& x) {
+    if constexpr (std::is_arithmetic_v<S>) return static_cast<double>(x);
+    else return as_double(x.a);   // ceres::Jet
+  }
+  template <class S>
+  static bool finite(const S& x) { return std::isfinite(as_double(x)); }
+
+  template <class F>
+  VectorX per_coordinate(F f) const {
+    VectorX v(nv_);
+    for (const auto& j : joints_)
+      if (j.coordinate >= 0) v[j.coordinate] = f(j.limits);
+    return v;
+  }
+
+  std::vector<TreeLink<Scalar>> links_;
+  std::vector<TreeJoint<Scalar>> joints_;
+  std::vector<std::size_t> topo_;
+  std::vector<int> coord_of_joint_;
+  std::vector<int> parent_link_of_;
+  std::size_t depth_max_ = 0;
+  Eigen::Index nv_ = 0;
+  bool finalized_ = false;
 };
 
 }  // namespace predik
