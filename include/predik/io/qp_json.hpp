@@ -1,0 +1,250 @@
+#pragma once
+/// \file
+/// QP problems as JSON (the format of /work/shared/qp/README.md):
+///
+///   { "P": [[..n..] x n], "q": [n], "r": number, "A": [[..n..] x m],
+///     "l": [m], "u": [m], "name": "...", "objective": number,
+///     "objective_tolerance_rel": number }
+///
+/// minimize 1/2 x^T P x + q^T x + r  s.t.  l <= A x <= u. `null` in l / u is an
+/// infinite bound; so is any |value| >= 1e20 (the Maros-Meszaros convention).
+/// Unknown keys are ignored. Variable bounds are rows of A with one nonzero; the
+/// reader can turn them into QpProblem::lb / ub (`rows_to_bounds`) or keep them.
+/// The writer emits bounds as identity rows of A, so a QpProblem round-trips.
+///
+/// Malformed input throws std::runtime_error naming the source and the key/index.
+/// Needs nlohmann-json.
+
+#include <cmath>
+#include <fstream>
+#include <limits>
+#include <nlohmann/json.hpp>
+#include <optional>
+#include <sstream>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "predik/qp/problem.hpp"
+
+namespace predik {
+
+/// A QP read from JSON, with the metadata of the file.
+struct QpJsonFile {
+  QpProblem<double> problem;      ///< dynamic sizes
+  double r = 0.0;                 ///< constant term of the objective
+  std::string name;               ///< "name" (empty when absent)
+  std::optional<double> objective;          ///< known optimum (including r), when given
+  double objective_tolerance_rel = 1e-6;    ///< "objective_tolerance_rel" (default 1e-6)
+  std::vector<Eigen::Index> bound_rows;     ///< rows of the file turned into bounds
+};
+
+namespace detail {
+
+[[noreturn]] inline void qp_json_error(const std::string& source, const std::string& what) {
+  throw std::runtime_error(source + ": " + what);
+}
+
+inline double qp_json_number(const nlohmann::json& v, const std::string& source, const std::string& where,
+                             bool allow_null) {
+  const double inf = std::numeric_limits<double>::infinity();
+  if (v.is_null()) {
+    if (allow_null) return std::numeric_limits<double>::quiet_NaN();  // caller maps to +-inf
+    qp_json_error(source, where + ": null is not allowed here");
+  }
+  if (!v.is_number()) qp_json_error(source, where + ": expected a number, got " + v.dump());
+  const double x = v.get<double>();
+  if (std::isnan(x)) qp_json_error(source, where + ": NaN");
+  if (x >= 1e20) return inf;
+  if (x <= -1e20) return -inf;
+  return x;
+}
+
+inline const nlohmann::json& qp_json_array(const nlohmann::json& j, const char* key, const std::string& source,
+                                           std::size_t expected, bool check_size) {
+  if (!j.contains(key)) qp_json_error(source, std::string("missing key '") + key + "'");
+  const auto& a = j.at(key);
+  if (!a.is_array()) qp_json_error(source, std::string("key '") + key + "': expected an array");
+  if (check_size && a.size() != expected)
+    qp_json_error(source, std::string("key '") + key + "': expected " + std::to_string(expected) +
+                              " entries, got " + std::to_string(a.size()));
+  return a;
+}
+
+}  // namespace detail
+
+/// Parses a QP from a JSON value; `source` names it in error messages.
+inline QpJsonFile parse_qp_json(const nlohmann::json& j, const std::string& source, bool rows_to_bounds = true) {
+  using detail::qp_json_error;
+  using detail::qp_json_number;
+  const double inf = std::numeric_limits<double>::infinity();
+  if (!j.is_object()) qp_json_error(source, "expected a JSON object at the top level");
+  QpJsonFile f;
+  const auto& q = detail::qp_json_array(j, "q", source, 0, false);
+  const std::size_t n = q.size();
+  if (j.contains("n") && j.at("n").is_number_integer() && j.at("n").get<long long>() != (long long)n)
+    qp_json_error(source, "key 'n' = " + j.at("n").dump() + " but 'q' has " + std::to_string(n) + " entries");
+  const auto& P = detail::qp_json_array(j, "P", source, n, true);
+  const auto& A = j.contains("A") ? detail::qp_json_array(j, "A", source, 0, false) : nlohmann::json::array();
+  const std::size_t m = A.size();
+  if (j.contains("m") && j.at("m").is_number_integer() && j.at("m").get<long long>() != (long long)m)
+    qp_json_error(source, "key 'm' = " + j.at("m").dump() + " but 'A' has " + std::to_string(m) + " rows");
+  const nlohmann::json empty = nlohmann::json::array();
+  const auto& l = m > 0 || j.contains("l") ? detail::qp_json_array(j, "l", source, m, true) : empty;
+  const auto& u = m > 0 || j.contains("u") ? detail::qp_json_array(j, "u", source, m, true) : empty;
+
+  Eigen::MatrixXd H(n, n);
+  Eigen::VectorXd g(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    const auto& row = P[i];
+    if (!row.is_array() || row.size() != n)
+      qp_json_error(source, "key 'P' row " + std::to_string(i) + ": expected an array of " + std::to_string(n) +
+                                " numbers");
+    for (std::size_t k = 0; k < n; ++k) {
+      const double v = qp_json_number(row[k], source, "P[" + std::to_string(i) + "][" + std::to_string(k) + "]", false);
+      if (!std::isfinite(v)) qp_json_error(source, "P[" + std::to_string(i) + "][" + std::to_string(k) + "]: not finite");
+      H(Eigen::Index(i), Eigen::Index(k)) = v;
+    }
+    g(Eigen::Index(i)) = qp_json_number(q[i], source, "q[" + std::to_string(i) + "]", false);
+    if (!std::isfinite(g(Eigen::Index(i)))) qp_json_error(source, "q[" + std::to_string(i) + "]: not finite");
+  }
+  Eigen::MatrixXd Am(m, n);
+  Eigen::VectorXd lv(m), uv(m);
+  for (std::size_t r = 0; r < m; ++r) {
+    const auto& row = A[r];
+    if (!row.is_array() || row.size() != n)
+      qp_json_error(source, "key 'A' row " + std::to_string(r) + ": expected an array of " + std::to_string(n) +
+                                " numbers");
+    for (std::size_t k = 0; k < n; ++k) {
+      const double v = qp_json_number(row[k], source, "A[" + std::to_string(r) + "][" + std::to_string(k) + "]", false);
+      if (!std::isfinite(v)) qp_json_error(source, "A[" + std::to_string(r) + "][" + std::to_string(k) + "]: not finite");
+      Am(Eigen::Index(r), Eigen::Index(k)) = v;
+    }
+    double lo = qp_json_number(l[r], source, "l[" + std::to_string(r) + "]", true);
+    double hi = qp_json_number(u[r], source, "u[" + std::to_string(r) + "]", true);
+    if (std::isnan(lo)) lo = -inf;
+    if (std::isnan(hi)) hi = inf;
+    if (lo == inf) qp_json_error(source, "l[" + std::to_string(r) + "]: +infinity as a lower bound");
+    if (hi == -inf) qp_json_error(source, "u[" + std::to_string(r) + "]: -infinity as an upper bound");
+    if (lo > hi)
+      qp_json_error(source, "row " + std::to_string(r) + ": l = " + std::to_string(lo) + " > u = " + std::to_string(hi));
+    lv(Eigen::Index(r)) = lo;
+    uv(Eigen::Index(r)) = hi;
+  }
+  if (j.contains("r") && !j.at("r").is_null()) {
+    f.r = qp_json_number(j.at("r"), source, "key 'r'", false);
+    if (!std::isfinite(f.r)) qp_json_error(source, "key 'r': not finite");
+  }
+  if (j.contains("name") && j.at("name").is_string()) f.name = j.at("name").get<std::string>();
+  if (j.contains("objective") && j.at("objective").is_number()) f.objective = j.at("objective").get<double>();
+  if (j.contains("objective_tolerance_rel") && j.at("objective_tolerance_rel").is_number())
+    f.objective_tolerance_rel = j.at("objective_tolerance_rel").get<double>();
+
+  // variable bounds: rows with exactly one nonzero (kept as rows when merging would empty the box)
+  Eigen::VectorXd lb = Eigen::VectorXd::Constant(n, -inf), ub = Eigen::VectorXd::Constant(n, inf);
+  std::vector<char> is_bound(m, 0);
+  if (rows_to_bounds) {
+    for (Eigen::Index r = 0; r < Eigen::Index(m); ++r) {
+      Eigen::Index nz = 0, col = -1;
+      for (Eigen::Index k = 0; k < Eigen::Index(n); ++k)
+        if (Am(r, k) != 0.0) { ++nz; col = k; }
+      if (nz != 1) continue;
+      const double a = Am(r, col);
+      double lo = a > 0 ? lv(r) / a : uv(r) / a;
+      double hi = a > 0 ? uv(r) / a : lv(r) / a;
+      if (std::isnan(lo)) lo = -inf;
+      if (std::isnan(hi)) hi = inf;
+      const double nlo = std::max(lb(col), lo), nhi = std::min(ub(col), hi);
+      if (nlo > nhi) continue;
+      lb(col) = nlo;
+      ub(col) = nhi;
+      is_bound[std::size_t(r)] = 1;
+      f.bound_rows.push_back(r);
+    }
+  }
+  const Eigen::Index mk = Eigen::Index(m) - Eigen::Index(f.bound_rows.size());
+  f.problem.resize(Eigen::Index(n), mk);
+  f.problem.H = H;
+  f.problem.g = g;
+  f.problem.lb = lb;
+  f.problem.ub = ub;
+  for (Eigen::Index r = 0, o = 0; r < Eigen::Index(m); ++r) {
+    if (is_bound[std::size_t(r)]) continue;
+    f.problem.A.row(o) = Am.row(r);
+    f.problem.lA(o) = lv(r);
+    f.problem.uA(o) = uv(r);
+    ++o;
+  }
+  return f;
+}
+
+/// Reads a QP JSON file; throws std::runtime_error naming `path` and the fault.
+inline QpJsonFile read_qp_json(const std::string& path, bool rows_to_bounds = true) {
+  std::ifstream in(path);
+  if (!in) throw std::runtime_error(path + ": cannot open file");
+  nlohmann::json j;
+  try {
+    in >> j;
+  } catch (const nlohmann::json::parse_error& e) {
+    throw std::runtime_error(path + ": invalid JSON (" + std::string(e.what()) + ")");
+  }
+  return parse_qp_json(j, path, rows_to_bounds);
+}
+
+/// The JSON of a problem (any sizes); bounds become identity rows of A after
+/// the general rows. Infinite bounds are written as null.
+template <class Scalar, int N, int M>
+nlohmann::json qp_to_json(const QpProblem<Scalar, N, M>& p, double r = 0.0, const std::string& name = "") {
+  const Eigen::Index n = p.num_variables(), m = p.num_rows();
+  auto num = [](Scalar v) -> nlohmann::json {
+    const double d = double(v);
+    if (std::isinf(d)) return nullptr;
+    return d;
+  };
+  nlohmann::json j;
+  if (!name.empty()) j["name"] = name;
+  nlohmann::json P = nlohmann::json::array(), q = nlohmann::json::array();
+  for (Eigen::Index i = 0; i < n; ++i) {
+    nlohmann::json row = nlohmann::json::array();
+    for (Eigen::Index k = 0; k < n; ++k) row.push_back(double(p.H(i, k)));
+    P.push_back(row);
+    q.push_back(double(p.g(i)));
+  }
+  nlohmann::json A = nlohmann::json::array(), l = nlohmann::json::array(), u = nlohmann::json::array();
+  for (Eigen::Index r2 = 0; r2 < m; ++r2) {
+    nlohmann::json row = nlohmann::json::array();
+    for (Eigen::Index k = 0; k < n; ++k) row.push_back(double(p.A(r2, k)));
+    A.push_back(row);
+    l.push_back(num(p.lA(r2)));
+    u.push_back(num(p.uA(r2)));
+  }
+  for (Eigen::Index i = 0; i < n; ++i) {
+    if (std::isinf(double(p.lb(i))) && std::isinf(double(p.ub(i)))) continue;
+    nlohmann::json row = nlohmann::json::array();
+    for (Eigen::Index k = 0; k < n; ++k) row.push_back(k == i ? 1.0 : 0.0);
+    A.push_back(row);
+    l.push_back(num(p.lb(i)));
+    u.push_back(num(p.ub(i)));
+  }
+  j["n"] = n;
+  j["m"] = A.size();
+  j["P"] = P;
+  j["q"] = q;
+  j["r"] = r;
+  j["A"] = A;
+  j["l"] = l;
+  j["u"] = u;
+  return j;
+}
+
+/// Writes `p` to `path` (e.g. a failed IK QP, to replay with `predik qp`).
+template <class Scalar, int N, int M>
+void write_qp_json(const std::string& path, const QpProblem<Scalar, N, M>& p, double r = 0.0,
+                   const std::string& name = "") {
+  std::ofstream out(path);
+  if (!out) throw std::runtime_error(path + ": cannot open file for writing");
+  out << qp_to_json(p, r, name).dump(1) << '\n';
+  if (!out) throw std::runtime_error(path + ": write failed");
+}
+
+}  // namespace predik

@@ -1,0 +1,592 @@
+#pragma once
+/// \file
+/// ActiveSetSolver: a dense dual active-set QP solver (Goldfarb-Idnani family)
+/// for the small QPs of inverse kinematics (10-200 variables).
+///
+///   minimize 1/2 x^T H x + g^T x   s.t.  lb <= x <= ub,  lA <= A x <= uA
+///
+/// Every finite side of a bound or row is a constraint n^T x >= b (n = +-e_i or
+/// +-a_j). The method keeps x the minimizer of the objective over the working
+/// set W (as equalities) with multipliers u >= 0 on its inequalities, and adds
+/// the most violated constraint until none is violated (dual feasibility is an
+/// invariant, primal feasibility is reached at the end).
+///
+/// Factorizations (no explicit inverse is formed):
+///   H (+ rho I) = L L^T  (Cholesky, once per solve, skipped when H is unchanged),
+///   L^{-1} N_W = Q [R; 0] with Q orthogonal (n x n) and R upper triangular,
+///   updated by Givens rotations when a constraint enters or leaves W (O(n^2)).
+///
+/// Positive semi-definite H: proximal-point outer iterations
+///   x_{k+1} = argmin 1/2 x^T H x + g^T x + rho/2 |x - x_k|^2  (same constraints),
+/// each inner problem strictly convex, warm-started from the previous working
+/// set; the Cholesky factor of H + rho I is computed once. The iteration stops
+/// when rho |x_{k+1} - x_k| (the stationarity residual of the original problem)
+/// is below tolerance; unboundedness is certified by a recession direction.
+///
+/// See docs/qp.md for the anti-cycling rule, tolerances and results.
+
+#include <Eigen/Core>
+#include <cmath>
+#include <cstdint>
+#include <limits>
+
+#include "predik/qp/problem.hpp"
+#include "predik/qp/result.hpp"
+#include "predik/qp/solver_concept.hpp"
+
+namespace predik {
+
+/// Extra diagnostics of the last ActiveSetSolver::solve (not part of the concept).
+struct ActiveSetInfo {
+  int outer_iterations = 0;   ///< proximal-point passes (1 when H is positive definite)
+  double rho = 0.0;           ///< proximal weight used (0 when H is positive definite)
+  bool factor_reused = false; ///< Cholesky factor reused from the previous solve
+};
+
+template <class Scalar_ = double, int N_ = Eigen::Dynamic, int M_ = Eigen::Dynamic>
+class ActiveSetSolver {
+ public:
+  using Scalar = Scalar_;
+  static constexpr int N = N_;
+  static constexpr int M = M_;
+  using Problem = QpProblem<Scalar, N, M>;
+  using Result = QpResult<Scalar, N, M>;
+
+  ActiveSetSolver() {
+    if constexpr (N != Eigen::Dynamic && M != Eigen::Dynamic) reserve(N, M);
+  }
+  ActiveSetSolver(Eigen::Index n, Eigen::Index m) { reserve(n, m); }
+
+  QpSettings& settings() { return settings_; }
+  const QpSettings& settings() const { return settings_; }
+  const ActiveSetInfo& info() const { return info_; }
+
+  /// Sizes the workspace for n variables and m rows; afterwards solve() does not
+  /// allocate for problems of at most this size.
+  void reserve(Eigen::Index n, Eigen::Index m) {
+    if (n <= cap_n_ && m <= cap_m_) return;
+    const Eigen::Index nn = n > cap_n_ ? n : cap_n_;
+    const Eigen::Index mm = m > cap_m_ ? m : cap_m_;
+    cap_n_ = nn;
+    cap_m_ = mm;
+    L_.resize(nn, nn);
+    Q_.resize(nn, nn);
+    R_.resize(nn, nn);
+    Hc_.resize(nn, nn);
+    v_.resize(nn);
+    d_.resize(nn);
+    z_.resize(nn);
+    r_.resize(nn);
+    u_.resize(nn);
+    x_.resize(nn);
+    xc_.resize(nn);
+    gk_.resize(nn);
+    w_.resize(nn);
+    act_id_.resize(nn);
+    act_side_.resize(nn);
+    act_eq_.resize(nn);
+    Ax_.resize(mm);
+    row_norm_.resize(mm);
+    have_factor_ = false;
+  }
+
+  /// Solves `p` into `res` (see the file comment). Returns res.status.
+  QpStatus solve(const Problem& p, Result& res) {
+    info_ = ActiveSetInfo{};
+    res.iterations = 0;
+    const Eigen::Index n = p.num_variables();
+    const Eigen::Index m = p.num_rows();
+    if (!valid(p)) return fail(res, QpStatus::invalid_input, n, m);
+    reserve(n, m);
+    n_ = n;
+    m_ = m;
+    if (res.x.size() != n || res.y_bounds.size() != n || res.y_rows.size() != m ||
+        res.active_bounds.size() != n || res.active_rows.size() != m) {
+      res.resize(n, m);
+    }
+    for (Eigen::Index j = 0; j < m; ++j) row_norm_(j) = p.A.row(j).norm();
+
+    // --- factor H (+ rho I) --------------------------------------------------
+    Scalar hmax(0);
+    for (Eigen::Index i = 0; i < n; ++i) hmax = std::max(hmax, Scalar(std::abs(p.H(i, i))));
+    const Scalar scale = std::max(Scalar(1), hmax);
+    rho_ = Scalar(0);
+    bool reuse = have_factor_ && fact_n_ == n && Hc_.topLeftCorner(n, n) == p.H;
+    if (reuse) {
+      rho_ = fact_rho_;
+    } else {
+      have_factor_ = false;
+      if (!cholesky(p.H, Scalar(0), Scalar(1e-11) * scale)) {
+        rho_ = Scalar(1e-7) * scale;
+        if (!cholesky(p.H, rho_, Scalar(0.5) * rho_)) return fail(res, QpStatus::unbounded_or_nonconvex, n, m);
+      }
+      Hc_.topLeftCorner(n, n) = p.H;
+      fact_n_ = n;
+      fact_rho_ = rho_;
+      have_factor_ = true;
+    }
+    info_.factor_reused = reuse;
+    info_.rho = double(rho_);
+
+    const bool warm = settings_.warm_start && ws_valid(res, n, m);
+    int iters = 0;
+    QpStatus st;
+    if (rho_ == Scalar(0)) {
+      gk_.head(n) = p.g;
+      st = dual_solve(p, res, warm, iters);
+      info_.outer_iterations = 1;
+    } else {
+      // proximal-point outer loop
+      if (warm && res.x.allFinite()) xc_.head(n) = res.x;
+      else xc_.head(n).setZero();
+      bool inner_warm = warm;
+      Scalar prev_step = std::numeric_limits<Scalar>::infinity();
+      int slow = 0;
+      st = QpStatus::max_iterations;
+      const Scalar gscale = std::max(Scalar(1), p.g.template lpNorm<Eigen::Infinity>());
+      for (int outer = 0; outer < 400; ++outer) {
+        info_.outer_iterations = outer + 1;
+        gk_.head(n) = p.g - rho_ * xc_.head(n);
+        const QpStatus ist = dual_solve(p, res, inner_warm, iters);
+        if (ist != QpStatus::optimal) { st = ist; break; }
+        store_working_set(p, res);
+        inner_warm = true;
+        v_.head(n) = x_.head(n) - xc_.head(n);
+        const Scalar step = v_.head(n).template lpNorm<Eigen::Infinity>();
+        const Scalar xs = std::max(Scalar(1), x_.head(n).template lpNorm<Eigen::Infinity>());
+        xc_.head(n) = x_.head(n);
+        if (rho_ * step <= Scalar(0.01) * settings_.tolerance * gscale && step <= Scalar(1e-6) * xs) {
+          st = QpStatus::optimal;
+          break;
+        }
+        if (step > Scalar(0.7) * prev_step) ++slow; else slow = 0;
+        prev_step = step;
+        if ((slow >= 3 && recession(p, v_.head(n))) || !(xs < Scalar(1e15))) {
+          st = QpStatus::unbounded_or_nonconvex;
+          break;
+        }
+        if (iters > settings_.max_iterations) { st = QpStatus::max_iterations; break; }
+      }
+    }
+    res.iterations = iters;
+    if (st != QpStatus::optimal) {
+      res.status = st;
+      res.x = x_.head(n);
+      res.objective = p.objective(res.x);
+      return st;
+    }
+    // --- write the result ------------------------------------------------------
+    res.x = x_.head(n);
+    store_working_set(p, res);
+    res.objective = p.objective(res.x);
+    res.status = QpStatus::optimal;
+    return res.status;
+  }
+
+ private:
+  /// Writes W (sides, multipliers) into res.
+  void store_working_set(const Problem& p, Result& res) const {
+    const Eigen::Index n = n_;
+    res.y_bounds.setZero();
+    res.y_rows.setZero();
+    res.active_bounds.setConstant(ActiveSide::inactive);
+    res.active_rows.setConstant(ActiveSide::inactive);
+    for (Eigen::Index j = 0; j < k_; ++j) {
+      const Eigen::Index c = act_id_(j);
+      const int side = act_side_(j);
+      // stationarity: H x + g + y_bounds + A^T y_rows = 0, y < 0 at lower, > 0 at upper
+      const Scalar y = side > 0 ? -u_(j) : u_(j);
+      const ActiveSide as = act_eq_(j) ? ActiveSide::equality : (side > 0 ? ActiveSide::lower : ActiveSide::upper);
+      if (c < n) {
+        res.y_bounds(c) = y;
+        res.active_bounds(c) = as;
+      } else {
+        res.y_rows(c - n) = y;
+        res.active_rows(c - n) = as;
+      }
+    }
+    // equalities dependent on others (left out of W) are still equalities
+    for (Eigen::Index i = 0; i < n; ++i)
+      if (p.lb(i) == p.ub(i)) res.active_bounds(i) = ActiveSide::equality;
+    for (Eigen::Index j = 0; j < m_; ++j)
+      if (p.lA(j) == p.uA(j)) res.active_rows(j) = ActiveSide::equality;
+  }
+  using VecN = Eigen::Matrix<Scalar, N, 1>;
+  using VecM = Eigen::Matrix<Scalar, M, 1>;
+  using MatL = Eigen::Matrix<Scalar, N, N, (N == 1) ? Eigen::ColMajor : Eigen::RowMajor>;
+  using MatNN = Eigen::Matrix<Scalar, N, N>;
+
+  // ---------------------------------------------------------------------------
+  QpStatus fail(Result& res, QpStatus st, Eigen::Index n, Eigen::Index m) {
+    if (res.x.size() != n || res.y_rows.size() != m) {
+      if (n >= 0 && m >= 0 && (N == Eigen::Dynamic || n == N) && (M == Eigen::Dynamic || m == M)) res.resize(n, m);
+    }
+    res.status = st;
+    res.iterations = 0;
+    res.objective = std::numeric_limits<Scalar>::quiet_NaN();
+    return st;
+  }
+
+  bool valid(const Problem& p) const {
+    using std::abs;
+    const Eigen::Index n = p.H.rows();
+    const Eigen::Index m = p.A.rows();
+    if (p.H.cols() != n || p.g.size() != n || p.lb.size() != n || p.ub.size() != n) return false;
+    if (p.A.cols() != n || p.lA.size() != m || p.uA.size() != m) return false;
+    if (!p.H.allFinite() || !p.g.allFinite() || !p.A.allFinite()) return false;
+    Scalar hmax(0);
+    for (Eigen::Index i = 0; i < n; ++i)
+      for (Eigen::Index j = 0; j < n; ++j) hmax = std::max(hmax, Scalar(abs(p.H(i, j))));
+    const Scalar sym_tol = Scalar(1e-9) * std::max(Scalar(1), hmax);
+    for (Eigen::Index i = 0; i < n; ++i)
+      for (Eigen::Index j = 0; j < i; ++j)
+        if (abs(p.H(i, j) - p.H(j, i)) > sym_tol) return false;
+    const Scalar inf = std::numeric_limits<Scalar>::infinity();
+    for (Eigen::Index i = 0; i < n; ++i) {
+      const Scalar l = p.lb(i), u = p.ub(i);
+      if (l != l || u != u || l > u || l == inf || u == -inf) return false;
+    }
+    for (Eigen::Index j = 0; j < m; ++j) {
+      const Scalar l = p.lA(j), u = p.uA(j);
+      if (l != l || u != u || l > u || l == inf || u == -inf) return false;
+    }
+    return true;
+  }
+
+  bool ws_valid(const Result& res, Eigen::Index n, Eigen::Index m) const {
+    return res.active_bounds.size() == n && res.active_rows.size() == m;
+  }
+
+  /// L L^T = H + rho I; false when a pivot is <= min_pivot.
+  bool cholesky(const MatNN& H, Scalar rho, Scalar min_pivot) {
+    using std::sqrt;
+    const Eigen::Index n = H.rows();
+    for (Eigen::Index j = 0; j < n; ++j) {
+      Scalar s = H(j, j) + rho - L_.row(j).head(j).squaredNorm();
+      if (!(s > min_pivot)) return false;
+      const Scalar ljj = sqrt(s);
+      L_(j, j) = ljj;
+      for (Eigen::Index i = j + 1; i < n; ++i)
+        L_(i, j) = (H(i, j) - L_.row(i).head(j).dot(L_.row(j).head(j))) / ljj;
+    }
+    return true;
+  }
+
+  /// slack n_c^T x - b_c of constraint c on side (+1: lower, -1: upper)
+  Scalar slack(const Problem& p, Eigen::Index c, int side) const {
+    if (c < n_) {
+      return side > 0 ? x_(c) - p.lb(c) : p.ub(c) - x_(c);
+    }
+    const Eigen::Index j = c - n_;
+    const Scalar ax = p.A.row(j).dot(x_.head(n_));
+    return side > 0 ? ax - p.lA(j) : p.uA(j) - ax;
+  }
+
+  /// v = L^{-1} n_c, d = Q^T v; z = L^{-T} Q_2 d_2, r = R^{-1} d_1; returns |d_2|^2.
+  /// `dep` is set when n_c (in the L-metric) lies in the span of the working set.
+  Scalar step(const Problem& p, Eigen::Index c, int side, bool& dep) {
+    const Eigen::Index n = n_;
+    const Scalar sgn = side > 0 ? Scalar(1) : Scalar(-1);
+    Eigen::Index start = 0;
+    if (c < n) {
+      v_.head(n).setZero();
+      v_(c) = sgn / L_(c, c);
+      start = c + 1;
+      for (Eigen::Index i = start; i < n; ++i)
+        v_(i) = -L_.row(i).segment(c, i - c).dot(v_.segment(c, i - c)) / L_(i, i);
+    } else {
+      const auto a = p.A.row(c - n);
+      for (Eigen::Index i = 0; i < n; ++i)
+        v_(i) = (sgn * a(i) - L_.row(i).head(i).dot(v_.head(i))) / L_(i, i);
+    }
+    d_.head(n).noalias() = Q_.topLeftCorner(n, n).transpose() * v_.head(n);
+    const Eigen::Index k = k_;
+    const Scalar d2 = d_.segment(k, n - k).squaredNorm();
+    const Scalar dall = d_.head(n).squaredNorm();
+    dep = !(d2 > Scalar(1e-20) * dall) || dall == Scalar(0);
+    // z = L^{-T} Q2 d2
+    if (!dep) {
+      w_.head(n).noalias() = Q_.block(0, k, n, n - k) * d_.segment(k, n - k);
+      for (Eigen::Index i = n - 1; i >= 0; --i) {
+        const Scalar zi = w_(i) / L_(i, i);
+        z_(i) = zi;
+        w_.head(i) -= zi * L_.row(i).head(i).transpose();
+      }
+    } else {
+      z_.head(n).setZero();
+    }
+    // r = R^{-1} d1
+    w_.head(k) = d_.head(k);
+    for (Eigen::Index i = k - 1; i >= 0; --i) {
+      const Scalar ri = w_(i) / R_(i, i);
+      r_(i) = ri;
+      w_.head(i) -= ri * R_.col(i).head(i);
+    }
+    return d2;
+  }
+
+  static void givens(Scalar a, Scalar b, Scalar& c, Scalar& s, Scalar& h) {
+    using std::abs;
+    using std::sqrt;
+    if (b == Scalar(0)) { c = Scalar(1); s = Scalar(0); h = a; return; }
+    const Scalar aa = abs(a), ab = abs(b);
+    if (aa > ab) {
+      const Scalar t = b / a, q = sqrt(Scalar(1) + t * t);
+      h = a * q; c = Scalar(1) / q; s = t * c;
+    } else {
+      const Scalar t = a / b, q = sqrt(Scalar(1) + t * t);
+      h = b * q; s = Scalar(1) / q; c = t * s;
+    }
+  }
+
+  /// Adds constraint (c, side) to W using d_ from the last step() call.
+  void add(Eigen::Index c, int side, bool eq, Scalar u) {
+    const Eigen::Index n = n_;
+    const Eigen::Index k = k_;
+    for (Eigen::Index i = n - 1; i > k; --i) {
+      if (d_(i) == Scalar(0)) continue;
+      Scalar cs, sn, h;
+      givens(d_(i - 1), d_(i), cs, sn, h);
+      d_(i - 1) = h;
+      d_(i) = Scalar(0);
+      for (Eigen::Index row = 0; row < n; ++row) {
+        const Scalar q1 = Q_(row, i - 1), q2 = Q_(row, i);
+        Q_(row, i - 1) = cs * q1 + sn * q2;
+        Q_(row, i) = -sn * q1 + cs * q2;
+      }
+    }
+    R_.col(k).head(k + 1) = d_.head(k + 1);
+    act_id_(k) = int(c);
+    act_side_(k) = side;
+    act_eq_(k) = eq;
+    u_(k) = u;
+    k_ = k + 1;
+  }
+
+  /// Removes the constraint at position j of W.
+  void drop(Eigen::Index j) {
+    const Eigen::Index n = n_;
+    const Eigen::Index k = k_;
+    for (Eigen::Index l = j; l + 1 < k; ++l) {
+      R_.col(l).head(l + 2) = R_.col(l + 1).head(l + 2);
+      act_id_(l) = act_id_(l + 1);
+      act_side_(l) = act_side_(l + 1);
+      act_eq_(l) = act_eq_(l + 1);
+      u_(l) = u_(l + 1);
+      r_(l) = r_(l + 1);
+    }
+    for (Eigen::Index l = j; l + 1 < k; ++l) {
+      Scalar cs, sn, h;
+      givens(R_(l, l), R_(l + 1, l), cs, sn, h);
+      R_(l, l) = h;
+      R_(l + 1, l) = Scalar(0);
+      for (Eigen::Index col = l + 1; col + 1 < k; ++col) {
+        const Scalar r1 = R_(l, col), r2 = R_(l + 1, col);
+        R_(l, col) = cs * r1 + sn * r2;
+        R_(l + 1, col) = -sn * r1 + cs * r2;
+      }
+      for (Eigen::Index row = 0; row < n; ++row) {
+        const Scalar q1 = Q_(row, l), q2 = Q_(row, l + 1);
+        Q_(row, l) = cs * q1 + sn * q2;
+        Q_(row, l + 1) = -sn * q1 + cs * q2;
+      }
+    }
+    k_ = k - 1;
+  }
+
+  bool is_active(Eigen::Index c) const {
+    for (Eigen::Index j = 0; j < k_; ++j)
+      if (act_id_(j) == c) return true;
+    return false;
+  }
+
+  /// Forced addition (equalities, warm start): moves x onto the constraint along
+  /// the step of the working set; the multiplier may take any sign.
+  /// Returns false when the constraint is dependent on W (then W is unchanged).
+  bool force_add(const Problem& p, Eigen::Index c, int side, bool eq, bool& dep_inconsistent) {
+    bool dep;
+    dep_inconsistent = false;
+    const Scalar d2 = step(p, c, side, dep);
+    const Scalar s = slack(p, c, side);
+    if (dep) {
+      const Scalar b = c < n_ ? (side > 0 ? p.lb(c) : p.ub(c)) : (side > 0 ? p.lA(c - n_) : p.uA(c - n_));
+      using std::abs;
+      if (abs(s) > feas_tol(b)) dep_inconsistent = true;
+      return false;
+    }
+    const Scalar t = -s / d2;
+    x_.head(n_) += t * z_.head(n_);
+    u_.head(k_) -= t * r_.head(k_);
+    add(c, side, eq, t);
+    return true;
+  }
+
+  Scalar feas_tol(Scalar b) const {
+    using std::abs;
+    const Scalar ab = abs(b);
+    return Scalar(settings_.tolerance) * (Scalar(1) + (ab < Scalar(1e15) ? ab : Scalar(0)));
+  }
+
+  /// One strictly convex QP with linear term gk_ (Goldfarb-Idnani dual method).
+  QpStatus dual_solve(const Problem& p, Result& res, bool warm, int& iters) {
+    const Eigen::Index n = n_, m = m_;
+    const Scalar inf = std::numeric_limits<Scalar>::infinity();
+    // unconstrained minimizer x = -(L L^T)^{-1} gk
+    for (Eigen::Index i = 0; i < n; ++i) x_(i) = (-gk_(i) - L_.row(i).head(i).dot(x_.head(i))) / L_(i, i);
+    for (Eigen::Index i = n - 1; i >= 0; --i) {
+      const Scalar xi = x_(i) / L_(i, i);
+      x_(i) = xi;
+      x_.head(i) -= xi * L_.row(i).head(i).transpose();
+    }
+    Q_.topLeftCorner(n, n).setIdentity();
+    k_ = 0;
+    bool bad;
+    // equalities first (never dropped)
+    for (Eigen::Index i = 0; i < n; ++i)
+      if (p.lb(i) == p.ub(i)) {
+        force_add(p, i, 1, true, bad);
+        ++iters;
+        if (bad) return QpStatus::infeasible;
+      }
+    for (Eigen::Index j = 0; j < m; ++j)
+      if (p.lA(j) == p.uA(j) && row_norm_(j) > Scalar(0)) {
+        force_add(p, n + j, 1, true, bad);
+        ++iters;
+        if (bad) return QpStatus::infeasible;
+      }
+    if (warm) {
+      // previous working set, then restore dual feasibility (u >= 0 on inequalities)
+      for (Eigen::Index c = 0; c < n + m && k_ < n; ++c) {
+        const ActiveSide as = c < n ? res.active_bounds(c) : res.active_rows(c - n);
+        if (as != ActiveSide::lower && as != ActiveSide::upper) continue;
+        const int side = as == ActiveSide::lower ? 1 : -1;
+        const Scalar b = c < n ? (side > 0 ? p.lb(c) : p.ub(c)) : (side > 0 ? p.lA(c - n) : p.uA(c - n));
+        if (!(std::abs(b) < inf)) continue;
+        if (c < n ? p.lb(c) == p.ub(c) : p.lA(c - n) == p.uA(c - n)) continue;
+        force_add(p, c, side, false, bad);
+        ++iters;
+      }
+      for (;;) {
+        Eigen::Index jmin = -1;
+        Scalar umin(0);
+        for (Eigen::Index j = 0; j < k_; ++j)
+          if (!act_eq_(j) && u_(j) < umin) { umin = u_(j); jmin = j; }
+        if (jmin < 0) break;
+        const Eigen::Index c = act_id_(jmin);
+        const int side = act_side_(jmin);
+        drop(jmin);
+        ++iters;
+        bool dep;
+        step(p, c, side, dep);
+        // x' = x - u_j z, u' = u + u_j r (keeps H x + g = N u on the reduced set)
+        x_.head(n) -= umin * z_.head(n);
+        u_.head(k_) += umin * r_.head(k_);
+        if (iters > settings_.max_iterations) return QpStatus::max_iterations;
+      }
+    }
+    // main loop
+    for (;;) {
+      // most violated constraint, scaled by its normal; ties -> smallest index
+      Eigen::Index pc = -1;
+      int pside = 0;
+      Scalar worst(0);
+      for (Eigen::Index i = 0; i < n; ++i) {
+        const Scalar xi = x_(i);
+        if (p.lb(i) == p.ub(i)) continue;
+        const Scalar sl = xi - p.lb(i);
+        if (sl < -feas_tol(p.lb(i)) && -sl > worst) { worst = -sl; pc = i; pside = 1; }
+        const Scalar su = p.ub(i) - xi;
+        if (su < -feas_tol(p.ub(i)) && -su > worst) { worst = -su; pc = i; pside = -1; }
+      }
+      if (m > 0) Ax_.head(m).noalias() = p.A * x_.head(n);
+      for (Eigen::Index j = 0; j < m; ++j) {
+        if (p.lA(j) == p.uA(j) && row_norm_(j) > Scalar(0)) continue;
+        const Scalar nr = row_norm_(j) > Scalar(0) ? row_norm_(j) : Scalar(1);
+        const Scalar sl = Ax_(j) - p.lA(j);
+        if (sl < -feas_tol(p.lA(j)) && -sl / nr > worst) { worst = -sl / nr; pc = n + j; pside = 1; }
+        const Scalar su = p.uA(j) - Ax_(j);
+        if (su < -feas_tol(p.uA(j)) && -su / nr > worst) { worst = -su / nr; pc = n + j; pside = -1; }
+      }
+      if (pc < 0) return QpStatus::optimal;
+      if (is_active(pc)) return QpStatus::numerical_issue;  // violated while in W: rounding
+      Scalar up(0);
+      for (;;) {
+        if (++iters > settings_.max_iterations) return QpStatus::max_iterations;
+        bool dep;
+        const Scalar d2 = step(p, pc, pside, dep);
+        // partial step: largest t keeping u >= 0 on the inequalities of W
+        Scalar t1 = inf;
+        Eigen::Index l = -1;
+        Scalar rmax(0);
+        for (Eigen::Index j = 0; j < k_; ++j) rmax = std::max(rmax, Scalar(std::abs(r_(j))));
+        const Scalar rtol = Scalar(1e-12) * std::max(Scalar(1), rmax);
+        for (Eigen::Index j = 0; j < k_; ++j) {
+          if (act_eq_(j) || !(r_(j) > rtol)) continue;
+          const Scalar ratio = std::max(Scalar(0), u_(j)) / r_(j);
+          if (ratio < t1 || (ratio == t1 && l >= 0 && act_id_(j) < act_id_(l))) { t1 = ratio; l = j; }
+        }
+        const Scalar s = slack(p, pc, pside);
+        const Scalar t2 = dep ? inf : -s / d2;
+        if (dep && l < 0) return QpStatus::infeasible;
+        if (dep) {
+          u_.head(k_) -= t1 * r_.head(k_);
+          up += t1;
+          drop(l);
+          continue;
+        }
+        const Scalar t = t2 <= t1 ? t2 : t1;
+        x_.head(n) += t * z_.head(n);
+        u_.head(k_) -= t * r_.head(k_);
+        up += t;
+        if (t2 <= t1) {
+          add(pc, pside, false, up);
+          break;
+        }
+        drop(l);
+      }
+    }
+  }
+
+  /// Does d certify unboundedness? H d ~ 0, g^T d < 0, d a recession direction.
+  template <class D>
+  bool recession(const Problem& p, const D& dx) const {
+    const Scalar dn = dx.norm();
+    if (!(dn > Scalar(0))) return false;
+    const Scalar tol = Scalar(1e-7);
+    const Scalar hn = std::max(Scalar(1), p.H.template lpNorm<Eigen::Infinity>());
+    if ((p.H * dx).template lpNorm<Eigen::Infinity>() > tol * hn * dn) return false;
+    if (!(p.g.dot(dx) < Scalar(0))) return false;
+    const Scalar inf = std::numeric_limits<Scalar>::infinity();
+    for (Eigen::Index i = 0; i < n_; ++i) {
+      if (p.lb(i) > -inf && dx(i) < -tol * dn) return false;
+      if (p.ub(i) < inf && dx(i) > tol * dn) return false;
+    }
+    for (Eigen::Index j = 0; j < m_; ++j) {
+      const Scalar ad = p.A.row(j).dot(dx);
+      const Scalar sc = tol * dn * std::max(Scalar(1), row_norm_(j));
+      if (p.lA(j) > -inf && ad < -sc) return false;
+      if (p.uA(j) < inf && ad > sc) return false;
+    }
+    return true;
+  }
+
+  QpSettings settings_{};
+  ActiveSetInfo info_{};
+  Eigen::Index cap_n_ = -1, cap_m_ = -1;
+  Eigen::Index n_ = 0, m_ = 0, k_ = 0;
+  Scalar rho_ = Scalar(0);
+  bool have_factor_ = false;
+  Eigen::Index fact_n_ = -1;
+  Scalar fact_rho_ = Scalar(0);
+  MatL L_;
+  MatNN Q_, R_, Hc_;
+  VecN v_, d_, z_, r_, u_, x_, xc_, gk_, w_;
+  Eigen::Matrix<int, N, 1> act_id_, act_side_;
+  Eigen::Matrix<bool, N, 1> act_eq_;
+  VecM Ax_, row_norm_;
+};
+
+static_assert(QpSolver<ActiveSetSolver<double, 13, 6>>);
+static_assert(QpSolver<ActiveSetSolver<double>>);
+
+}  // namespace predik
