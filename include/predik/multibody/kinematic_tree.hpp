@@ -28,11 +28,10 @@
 
 #include <Eigen/Core>
 
+#include "predik/multibody/joints.hpp"
 #include "predik/spatial/transform.hpp"
 
 namespace predik {
-
-enum class JointType { revolute, prismatic, fixed };
 
 template <class Scalar>
 struct JointLimits {

@@ -1,0 +1,362 @@
+#pragma once
+/// \file
+/// URDF to `KinematicTree<double>` through urdfdom.
+///
+///     auto robot = predik::load_urdf_file("panda.urdf");
+///     auto robot = predik::load_urdf_string(xml, "my_robot.urdf");
+///
+/// Joint types: revolute, continuous (a revolute joint without position
+/// limits), prismatic, fixed. `floating` and `planar` are rejected as
+/// unsupported, naming the joint. `<limit>` gives the position (lower, upper),
+/// velocity and effort limits (an absent attribute means no limit; URDF has no
+/// acceleration limit, so it is +inf); `<mimic>` makes a joint follow
+/// `q = multiplier * q_master + offset` without a coordinate of its own. Every
+/// link is a frame. Coordinates follow the document order of the joints.
+///
+/// `<origin rpy="r p y">` is URDF's fixed-axis roll-pitch-yaw:
+/// R = Rz(y) Ry(p) Rx(r); `placement = (R, xyz)` is parent_link_T_joint.
+///
+/// Before urdfdom sees it, the document is read by a small XML reader that
+/// keeps line numbers (`urdf_xml.hpp`) and checked, so a bad description throws
+/// `predik::UrdfError` with "source:line: joint 'name': what, value": missing
+/// file, malformed XML, unknown or unsupported joint type, a link with two
+/// parents, a cycle, several roots, a missing link, a zero axis, non-finite or
+/// malformed numbers, a mimic of an unknown joint. urdfdom's console output is
+/// silenced while it parses.
+
+#include <algorithm>
+#include <charconv>
+#include <cmath>
+#include <fstream>
+#include <map>
+#include <set>
+#include <sstream>
+#include <stdexcept>
+#include <string>
+#include <string_view>
+#include <system_error>
+#include <vector>
+
+#include <Eigen/Geometry>
+#include <console_bridge/console.h>
+#include <urdf_parser/urdf_parser.h>
+
+#include "predik/multibody/kinematic_tree.hpp"
+#include "predik/multibody/urdf_xml.hpp"
+
+namespace predik {
+
+/// A URDF that cannot be loaded; the message names the source, the line and
+/// the element (joint or link name, attribute and value) at fault.
+struct UrdfError : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
+namespace detail {
+
+/// Restores console_bridge's log level on scope exit.
+class ConsoleBridgeSilencer {
+ public:
+  ConsoleBridgeSilencer() : saved_(console_bridge::getLogLevel()) {
+    console_bridge::setLogLevel(console_bridge::CONSOLE_BRIDGE_LOG_NONE);
+  }
+  ~ConsoleBridgeSilencer() { console_bridge::setLogLevel(saved_); }
+  ConsoleBridgeSilencer(const ConsoleBridgeSilencer&) = delete;
+  ConsoleBridgeSilencer& operator=(const ConsoleBridgeSilencer&) = delete;
+
+ private:
+  console_bridge::LogLevel saved_;
+};
+
+/// What the validator learned about one <joint>, in document order.
+struct UrdfJointRecord {
+  const XmlElement* xml = nullptr;
+  std::string name;
+  std::string type;
+  std::string parent;
+  std::string child;
+  bool has_lower = false, has_upper = false, has_velocity = false, has_effort = false;
+};
+
+/// Checks a URDF element tree and reports the first defect with its line.
+class UrdfValidator {
+ public:
+  UrdfValidator(const XmlElement& robot, std::string source) : robot_(robot), source_(std::move(source)) {}
+
+  void run() {
+    if (robot_.name != "robot") fail(robot_, "the root element is <" + robot_.name + ">, expected <robot>");
+    for (const auto& e : robot_.children) {
+      if (e.name == "link") check_link(e);
+    }
+    if (links_.empty()) fail(robot_, "<robot> has no <link>");
+    for (const auto& e : robot_.children) {
+      if (e.name == "joint") check_joint(e);
+    }
+    for (const auto& j : joints_) check_mimic(j);
+    check_topology();
+  }
+
+  const std::vector<std::string>& link_names() const { return link_order_; }
+  const std::vector<UrdfJointRecord>& joints() const { return joints_; }
+  const std::string& root() const { return root_; }
+
+  [[noreturn]] void fail(const XmlElement& at, const std::string& what) const {
+    throw UrdfError(source_ + ":" + std::to_string(at.line) + ": " + what);
+  }
+
+ private:
+  static std::string quoted(const std::string& s) { return "'" + s + "'"; }
+
+  /// Parses `count` whitespace-separated finite numbers of attribute `key`.
+  std::vector<double> numbers(const XmlElement& e, const std::string& owner, const char* key, int count) const {
+    const std::string* text = e.attribute(key);
+    std::vector<double> out;
+    const std::string where = owner + ": <" + e.name + "> attribute " + key + "=\"" + (text ? *text : "") + "\"";
+    const char* p = text->data();
+    const char* end = p + text->size();
+    auto space = [](char c) { return c == ' ' || c == '\t' || c == '\n' || c == '\r'; };
+    while (p < end) {
+      while (p < end && space(*p)) ++p;
+      if (p == end) break;
+      const char* tok_end = p;
+      while (tok_end < end && !space(*tok_end)) ++tok_end;
+      const std::string token(p, tok_end);
+      const char* num = p;
+      if (num < tok_end && *num == '+') ++num;
+      double v = 0;
+      const auto [rest, ec] = std::from_chars(num, tok_end, v);
+      if (ec != std::errc() || rest != tok_end) fail(e, where + ": '" + token + "' is not a number");
+      if (!std::isfinite(v)) fail(e, where + ": '" + token + "' is not finite");
+      out.push_back(v);
+      p = tok_end;
+    }
+    if (static_cast<int>(out.size()) != count)
+      fail(e, where + ": expected " + std::to_string(count) + (count == 1 ? " number" : " numbers") + ", got " +
+                  std::to_string(out.size()));
+    return out;
+  }
+
+  void check_link(const XmlElement& e) {
+    const std::string* name = e.attribute("name");
+    if (!name || name->empty()) fail(e, "<link> without a name");
+    const auto [it, inserted] = links_.emplace(*name, &e);
+    if (!inserted) fail(e, "link " + quoted(*name) + " is defined twice (first on line " + std::to_string(it->second->line) + ")");
+    link_order_.push_back(*name);
+  }
+
+  const XmlElement& link_ref(const XmlElement& joint, const std::string& owner, const char* which, std::string& out) const {
+    const XmlElement* ref = joint.child(which);
+    if (!ref) fail(joint, owner + ": missing <" + which + " link=\"...\"/>");
+    const std::string* link = ref->attribute("link");
+    if (!link || link->empty()) fail(*ref, owner + ": <" + which + "> without a link attribute");
+    if (!links_.count(*link)) fail(*ref, owner + ": " + which + " link " + quoted(*link) + " does not exist");
+    out = *link;
+    return *ref;
+  }
+
+  void check_joint(const XmlElement& e) {
+    UrdfJointRecord r;
+    r.xml = &e;
+    const std::string* name = e.attribute("name");
+    if (!name || name->empty()) fail(e, "<joint> without a name");
+    r.name = *name;
+    const std::string owner = "joint " + quoted(r.name);
+    for (const auto& j : joints_)
+      if (j.name == r.name) fail(e, owner + " is defined twice (first on line " + std::to_string(j.xml->line) + ")");
+    const std::string* type = e.attribute("type");
+    if (!type) fail(e, owner + ": no type attribute");
+    r.type = *type;
+    if (r.type == "floating" || r.type == "planar")
+      fail(e, owner + ": unsupported joint type " + quoted(r.type) + " (supported: revolute, continuous, prismatic, fixed)");
+    if (r.type != "revolute" && r.type != "continuous" && r.type != "prismatic" && r.type != "fixed")
+      fail(e, owner + ": unknown joint type " + quoted(r.type) + " (supported: revolute, continuous, prismatic, fixed)");
+    link_ref(e, owner, "parent", r.parent);
+    const XmlElement& child = link_ref(e, owner, "child", r.child);
+    if (r.parent == r.child) fail(child, owner + ": parent and child are the same link " + quoted(r.child));
+    if (const XmlElement* origin = e.child("origin")) {
+      if (origin->attribute("xyz")) numbers(*origin, owner, "xyz", 3);
+      if (origin->attribute("rpy")) numbers(*origin, owner, "rpy", 3);
+    }
+    const bool movable = r.type != "fixed";
+    if (const XmlElement* axis = e.child("axis")) {
+      if (!axis->attribute("xyz")) fail(*axis, owner + ": <axis> without an xyz attribute");
+      const auto a = numbers(*axis, owner, "xyz", 3);
+      if (movable && std::sqrt(a[0] * a[0] + a[1] * a[1] + a[2] * a[2]) < 1e-12)
+        fail(*axis, owner + ": zero axis xyz=\"" + *axis->attribute("xyz") + "\"");
+    }
+    const XmlElement* limit = e.child("limit");
+    if (!limit && (r.type == "revolute" || r.type == "prismatic"))
+      fail(e, owner + ": a " + r.type + " joint needs a <limit> element");
+    if (limit) {
+      auto one = [&](const char* key, bool& has) {
+        has = limit->attribute(key) != nullptr;
+        return has ? numbers(*limit, owner, key, 1)[0] : 0.0;
+      };
+      const double lower = one("lower", r.has_lower);
+      const double upper = one("upper", r.has_upper);
+      const double velocity = one("velocity", r.has_velocity);
+      const double effort = one("effort", r.has_effort);
+      if (r.type != "continuous" && lower > upper)
+        fail(*limit, owner + ": <limit> lower=\"" + *limit->attribute("lower") + "\" is above upper=\"" +
+                         *limit->attribute("upper") + "\"");
+      if (velocity < 0) fail(*limit, owner + ": <limit> velocity=\"" + *limit->attribute("velocity") + "\" is negative");
+      if (effort < 0) fail(*limit, owner + ": <limit> effort=\"" + *limit->attribute("effort") + "\" is negative");
+    }
+    joints_.push_back(std::move(r));
+  }
+
+  void check_mimic(const UrdfJointRecord& r) const {
+    const XmlElement* mimic = r.xml->child("mimic");
+    if (!mimic) return;
+    const std::string owner = "joint " + quoted(r.name);
+    const std::string* master = mimic->attribute("joint");
+    if (!master || master->empty()) fail(*mimic, owner + ": <mimic> without a joint attribute");
+    if (*master == r.name) fail(*mimic, owner + ": <mimic joint=\"" + *master + "\"> mimics itself");
+    const auto it = std::find_if(joints_.begin(), joints_.end(), [&](const UrdfJointRecord& j) { return j.name == *master; });
+    if (it == joints_.end()) fail(*mimic, owner + ": <mimic joint=\"" + *master + "\">: no joint of that name");
+    if (r.type == "fixed") fail(*mimic, owner + ": a fixed joint cannot mimic " + quoted(*master));
+    if (it->type == "fixed") fail(*mimic, owner + ": mimics the fixed joint " + quoted(*master));
+    if (mimic->attribute("multiplier")) numbers(*mimic, owner, "multiplier", 1);
+    if (mimic->attribute("offset")) numbers(*mimic, owner, "offset", 1);
+  }
+
+  void check_topology() {
+    std::map<std::string, const UrdfJointRecord*> parent_joint;
+    for (const auto& j : joints_) {
+      const auto [it, inserted] = parent_joint.emplace(j.child, &j);
+      if (!inserted)
+        fail(*j.xml, "joint " + quoted(j.name) + ": link " + quoted(j.child) + " already has the parent joint " +
+                         quoted(it->second->name) + " (line " + std::to_string(it->second->xml->line) +
+                         "); a link with two parents makes a loop, which a tree cannot hold");
+    }
+    std::vector<std::string> roots;
+    for (const auto& l : link_order_)
+      if (!parent_joint.count(l)) roots.push_back(l);
+    if (roots.empty()) fail(robot_, "no root link: every link has a parent joint, so the joints form a cycle");
+    if (roots.size() > 1) {
+      std::string names;
+      for (const auto& r : roots) names += (names.empty() ? "" : ", ") + quoted(r);
+      fail(*links_.at(roots[1]), "several root links (" + names + "): the links are not connected into one tree");
+    }
+    root_ = roots[0];
+    // every link must reach the root by walking up; otherwise it sits on a cycle
+    for (const auto& l : link_order_) {
+      std::string at = l;
+      std::set<std::string> seen;
+      while (at != root_) {
+        if (!seen.insert(at).second) {
+          const UrdfJointRecord* j = parent_joint.at(at);
+          fail(*j->xml, "joint " + quoted(j->name) + ": the joints form a cycle through link " + quoted(at));
+        }
+        at = parent_joint.at(at)->parent;
+      }
+    }
+  }
+
+  const XmlElement& robot_;
+  std::string source_;
+  std::map<std::string, const XmlElement*> links_;
+  std::vector<std::string> link_order_;
+  std::vector<UrdfJointRecord> joints_;
+  std::string root_;
+};
+
+inline Eigen::Matrix3d rotation_from_urdf(const urdf::Rotation& r) {
+  return Eigen::Quaterniond(r.w, r.x, r.y, r.z).normalized().toRotationMatrix();
+}
+
+}  // namespace detail
+
+/// Loads a URDF description held in `xml`; `source_name` (a file name, say)
+/// prefixes every error message. Throws UrdfError.
+inline KinematicTree<double> load_urdf_string(const std::string& xml, const std::string& source_name = "<string>") {
+  using detail::XmlElement;
+  constexpr double inf = std::numeric_limits<double>::infinity();
+
+  XmlElement robot;
+  try {
+    robot = detail::parse_xml(xml);
+  } catch (const detail::XmlSyntaxError& e) {
+    throw UrdfError(source_name + ":" + std::to_string(e.line) + ": malformed XML: " + e.what());
+  }
+  detail::UrdfValidator check(robot, source_name);
+  check.run();
+
+  urdf::ModelInterfaceSharedPtr model;
+  {
+    detail::ConsoleBridgeSilencer quiet;
+    try {
+      model = urdf::parseURDF(xml);
+    } catch (const std::exception& e) {
+      throw UrdfError(source_name + ": urdfdom rejected the description: " + e.what());
+    }
+  }
+  if (!model) throw UrdfError(source_name + ": urdfdom rejected the description (it gives no reason)");
+
+  KinematicTree<double> tree;
+  std::map<std::string, std::size_t> link_index;
+  link_index[check.root()] = tree.add_link(check.root());
+  for (const auto& l : check.link_names())
+    if (l != check.root()) link_index[l] = tree.add_link(l);
+
+  std::map<std::string, std::size_t> joint_index;
+  for (std::size_t i = 0; i < check.joints().size(); ++i) joint_index[check.joints()[i].name] = i;
+
+  for (const auto& rec : check.joints()) {
+    const auto joint = model->getJoint(rec.name);
+    if (!joint) check.fail(*rec.xml, "joint '" + rec.name + "': urdfdom dropped it");
+    TreeJoint<double> j;
+    j.name = rec.name;
+    j.parent_link = link_index.at(rec.parent);
+    j.child_link = link_index.at(rec.child);
+    const auto& pose = joint->parent_to_joint_origin_transform;
+    j.placement.R = detail::rotation_from_urdf(pose.rotation);
+    j.placement.p = Eigen::Vector3d(pose.position.x, pose.position.y, pose.position.z);
+    j.axis = Eigen::Vector3d(joint->axis.x, joint->axis.y, joint->axis.z);
+    switch (joint->type) {
+      case urdf::Joint::REVOLUTE:
+      case urdf::Joint::CONTINUOUS: j.type = JointType::revolute; break;
+      case urdf::Joint::PRISMATIC: j.type = JointType::prismatic; break;
+      case urdf::Joint::FIXED: j.type = JointType::fixed; break;
+      default: check.fail(*rec.xml, "joint '" + rec.name + "': unsupported joint type '" + rec.type + "'");
+    }
+    if (joint->limits) {
+      const auto& lim = *joint->limits;
+      if (joint->type != urdf::Joint::CONTINUOUS) {
+        j.limits.lower = rec.has_lower ? lim.lower : 0.0;   // URDF's default is 0
+        j.limits.upper = rec.has_upper ? lim.upper : 0.0;
+      }
+      j.limits.velocity = rec.has_velocity ? lim.velocity : inf;
+      j.limits.effort = rec.has_effort ? lim.effort : inf;
+    }
+    if (joint->mimic) {
+      const auto master = joint_index.find(joint->mimic->joint_name);
+      if (master == joint_index.end())
+        check.fail(*rec.xml, "joint '" + rec.name + "': mimic of unknown joint '" + joint->mimic->joint_name + "'");
+      j.mimic = MimicCoupling<double>{master->second, joint->mimic->multiplier, joint->mimic->offset};
+    }
+    try {
+      tree.add_joint(std::move(j));
+    } catch (const std::invalid_argument& e) {
+      check.fail(*rec.xml, e.what());
+    }
+  }
+  try {
+    tree.finalize();
+  } catch (const std::invalid_argument& e) {
+    throw UrdfError(source_name + ": " + e.what());
+  }
+  return tree;
+}
+
+/// Loads the URDF file at `path`. Throws UrdfError naming the file.
+inline KinematicTree<double> load_urdf_file(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw UrdfError("cannot open URDF file '" + path + "'");
+  std::ostringstream text;
+  text << in.rdbuf();
+  if (in.bad()) throw UrdfError("cannot read URDF file '" + path + "'");
+  return load_urdf_string(text.str(), path);
+}
+
+}  // namespace predik
