@@ -24,6 +24,9 @@ struct RevoluteAxis {
   static_assert(Axis >= 0 && Axis < 3);
   static constexpr JointType type = JointType::revolute;
   static constexpr int nv = 1;
+  /// unit axis in the joint frame
+  template <class S>
+  static Vector3<S> local_axis() { return Vector3<S>::Unit(Axis); }
   /// world axis z = M e_Axis
   template <class S>
   Vector3<S> world_axis(const Matrix3<S>& M) const { return M.col(Axis); }
@@ -44,6 +47,8 @@ struct PrismaticAxis {
   static constexpr JointType type = JointType::prismatic;
   static constexpr int nv = 1;
   template <class S>
+  static Vector3<S> local_axis() { return Vector3<S>::Unit(Axis); }
+  template <class S>
   Vector3<S> world_axis(const Matrix3<S>& M) const { return M.col(Axis); }
 };
 
@@ -63,7 +68,7 @@ struct Revolute {
   Vector3<S> world_axis(const Matrix3<S>& M) const { return M * axis.cast<S>(); }
   template <class S>
   void rotate(const Matrix3<S>& M, const S& c, const S& s, Matrix3<S>& out) const {
-    detail_rotate(M, axis.cast<S>(), c, s, out);
+    detail_rotate(M, Vector3<S>(axis.cast<S>()), c, s, out);
   }
   /// M * (I + s [a] + (1 - c) [a]^2)
   template <class S>

@@ -28,6 +28,8 @@
 
 #include <Eigen/Core>
 
+#include "predik/multibody/detail/kinematics_step.hpp"
+#include "predik/multibody/frame_state.hpp"
 #include "predik/multibody/joints.hpp"
 #include "predik/spatial/transform.hpp"
 
@@ -35,11 +37,11 @@ namespace predik {
 
 template <class Scalar>
 struct JointLimits {
-  Scalar lower = -std::numeric_limits<double>::infinity();     ///< position (rad or m)
-  Scalar upper = std::numeric_limits<double>::infinity();
-  Scalar velocity = std::numeric_limits<double>::infinity();   ///< |dq| <= velocity
-  Scalar acceleration = std::numeric_limits<double>::infinity();
-  Scalar effort = std::numeric_limits<double>::infinity();
+  Scalar lower = Scalar(-std::numeric_limits<double>::infinity());     ///< position (rad or m)
+  Scalar upper = Scalar(std::numeric_limits<double>::infinity());
+  Scalar velocity = Scalar(std::numeric_limits<double>::infinity());   ///< |dq| <= velocity
+  Scalar acceleration = Scalar(std::numeric_limits<double>::infinity());
+  Scalar effort = Scalar(std::numeric_limits<double>::infinity());
 };
 
 template <class Scalar>
@@ -68,6 +70,9 @@ struct TreeLink {
   int parent_joint = -1;   ///< -1 for the root link
 };
 
+template <class Scalar>
+struct KinematicTreeData;
+
 /// Runtime kinematic tree (Model). Build with add_link / add_joint, then
 /// finalize(); afterwards the model is constant.
 template <class Scalar_>
@@ -79,6 +84,8 @@ class KinematicTree {
   using Vector3 = Eigen::Matrix<Scalar, 3, 1>;
   using Jacobian = Eigen::Matrix<Scalar, 6, Eigen::Dynamic>;
   using FrameIndex = std::size_t;
+  using Vector = VectorX;
+  using Data = KinematicTreeData<Scalar>;
 
   /// Adds a link; the first one is the root. Returns its index.
   std::size_t add_link(std::string name) {
@@ -282,5 +289,151 @@ class KinematicTree {
   Eigen::Index nv_ = 0;
   bool finalized_ = false;
 };
+
+/// Workspace and results of the tree algorithms; sized by the constructor,
+/// nothing allocates afterwards.
+template <class Scalar>
+struct KinematicTreeData {
+  using VectorX = Eigen::Matrix<Scalar, Eigen::Dynamic, 1>;
+  KinematicTreeData() = default;
+  explicit KinematicTreeData(const KinematicTree<Scalar>& model)
+      : link(model.links().size()), axis(model.joints().size()) {
+    if (!model.finalized()) throw std::invalid_argument("KinematicTree::Data: the model is not finalized");
+    for (auto& v : qd) v = VectorX::Zero(model.nv());
+  }
+  std::vector<FrameState<Scalar>> link;          ///< per link (= frame), world motion
+  std::vector<AxisDerivatives<Scalar>> axis;     ///< per joint, world axis derivatives
+  std::array<VectorX, kMaxDerivativeOrder + 1> qd;   ///< last q, dq, ... given to forward_kinematics
+  int order = -1;                                ///< derivative order of the last forward_kinematics
+};
+
+namespace detail {
+
+template <int K, class Scalar>
+inline void tree_fk(const KinematicTree<Scalar>& model, KinematicTreeData<Scalar>& data) {
+  const auto& joints = model.joints();
+  data.link[0].set_identity();
+  for (const std::size_t j : model.topological_order()) {
+    const TreeJoint<Scalar>& jt = joints[j];
+    Scalar qd[K + 1];
+    const int c = model.driving_coordinate(j);
+    if (c >= 0) {
+      if (jt.mimic) {
+        for (int k = 0; k <= K; ++k) qd[k] = jt.mimic->multiplier * data.qd[static_cast<std::size_t>(k)][c];
+        qd[0] += jt.mimic->offset;
+      } else {
+        for (int k = 0; k <= K; ++k) qd[k] = data.qd[static_cast<std::size_t>(k)][c];
+      }
+    } else {
+      for (int k = 0; k <= K; ++k) qd[k] = Scalar(0);
+    }
+    const FrameState<Scalar>& parent = data.link[jt.parent_link];
+    FrameState<Scalar>& child = data.link[jt.child_link];
+    switch (jt.type) {
+      case JointType::revolute:
+        joint_step<K>(RuntimeRevolute<Scalar>{&jt.axis}, jt.placement, qd, parent, child, data.axis[j]);
+        break;
+      case JointType::prismatic:
+        joint_step<K>(RuntimePrismatic<Scalar>{&jt.axis}, jt.placement, qd, parent, child, data.axis[j]);
+        break;
+      case JointType::fixed:
+        joint_step<K>(Fixed{}, jt.placement, qd, parent, child, data.axis[j]);
+        break;
+    }
+  }
+  data.order = K;
+}
+
+template <class Scalar>
+inline void tree_check(const KinematicTree<Scalar>& model, const KinematicTreeData<Scalar>& data) {
+  if (data.link.size() != model.links().size() || data.axis.size() != model.joints().size())
+    throw std::invalid_argument("KinematicTree::Data was not built for this model");
+}
+
+template <class Scalar, class V>
+inline void tree_store(const KinematicTree<Scalar>& model, KinematicTreeData<Scalar>& data, std::size_t k,
+                       const Eigen::MatrixBase<V>& v) {
+  if (v.size() != model.nv())
+    throw std::invalid_argument("forward_kinematics: derivative " + std::to_string(k) + " of q has size " +
+                                std::to_string(v.size()) + ", the model has nv = " + std::to_string(model.nv()));
+  data.qd[k] = v;
+}
+
+}  // namespace detail
+
+/// Forward kinematics with q and its first K derivatives (`qd[k]` = q^{(k)},
+/// size nv): world placement, angular-velocity derivatives (orders 0..K-1) and
+/// origin-position derivatives (orders 0..K) of every link.
+template <int K, class Scalar>
+void forward_kinematics(const KinematicTree<Scalar>& model, KinematicTreeData<Scalar>& data,
+                        const std::array<Eigen::Matrix<Scalar, Eigen::Dynamic, 1>, K + 1>& qd) {
+  static_assert(K >= 0 && K <= kMaxDerivativeOrder);
+  detail::tree_check(model, data);
+  for (std::size_t k = 0; k <= static_cast<std::size_t>(K); ++k) detail::tree_store(model, data, k, qd[k]);
+  detail::tree_fk<K>(model, data);
+}
+
+/// Forward kinematics from (q, dq, ...): as many derivatives as arguments (1 to 5).
+template <class Scalar, class... V>
+  requires(sizeof...(V) >= 1 && sizeof...(V) <= kMaxDerivativeOrder + 1)
+void forward_kinematics(const KinematicTree<Scalar>& model, KinematicTreeData<Scalar>& data,
+                        const Eigen::MatrixBase<V>&... qd) {
+  detail::tree_check(model, data);
+  std::size_t k = 0;
+  (detail::tree_store(model, data, k++, qd), ...);
+  detail::tree_fk<static_cast<int>(sizeof...(V)) - 1>(model, data);
+}
+
+/// out[k] = d^k J / dt^k at link frame `frame`, k = 0..Order: 6 x nv, rows
+/// (wx wy wz vx vy vz), world-aligned at the frame origin (Eq. 24-25, 32). A
+/// mimic joint's column is added, times its multiplier, to its master's. Each
+/// out[k] is resized to 6 x nv if needed (only then does it allocate).
+template <int Order, class Scalar>
+void frame_jacobians(const KinematicTree<Scalar>& model, const KinematicTreeData<Scalar>& data, std::size_t frame,
+                     std::array<Eigen::Matrix<Scalar, 6, Eigen::Dynamic>, Order + 1>& out) {
+  static_assert(Order >= 0 && Order <= kMaxDerivativeOrder);
+  detail::tree_check(model, data);
+  detail::check_order(Order, data.order);
+  if (frame >= model.links().size())
+    throw std::invalid_argument("frame index " + std::to_string(frame) + " out of range (" +
+                                std::to_string(model.links().size()) + " frames)");
+  for (auto& m : out) {
+    if (m.cols() != model.nv()) m.resize(6, model.nv());
+    m.setZero();
+  }
+  const FrameState<Scalar>& f = data.link[frame];
+  const auto& joints = model.joints();
+  const auto& links = model.links();
+  for (int j = links[frame].parent_joint; j >= 0; j = links[joints[static_cast<std::size_t>(j)].parent_link].parent_joint) {
+    const std::size_t ju = static_cast<std::size_t>(j);
+    const TreeJoint<Scalar>& jt = joints[ju];
+    const int c = model.driving_coordinate(ju);
+    if (c < 0) continue;
+    const Scalar factor = jt.mimic ? jt.mimic->multiplier : Scalar(1);
+    const FrameState<Scalar>& js = data.link[jt.child_link];
+    if (jt.type == JointType::revolute)
+      detail::jacobian_column<Order, true, JointType::revolute>(data.axis[ju], js, f, factor, out, c);
+    else
+      detail::jacobian_column<Order, true, JointType::prismatic>(data.axis[ju], js, f, factor, out, c);
+  }
+}
+
+/// world_T_frame of a link.
+template <class Scalar>
+const Transform<Scalar>& frame_placement(const KinematicTree<Scalar>& model, const KinematicTreeData<Scalar>& data,
+                                         std::size_t frame) {
+  if (frame >= model.links().size() || frame >= data.link.size())
+    throw std::invalid_argument("frame index " + std::to_string(frame) + " out of range");
+  return data.link[frame].pose;
+}
+
+/// Full motion of a link frame (placement, derivatives of origin and angular velocity).
+template <class Scalar>
+const FrameState<Scalar>& frame_state(const KinematicTree<Scalar>& model, const KinematicTreeData<Scalar>& data,
+                                      std::size_t frame) {
+  if (frame >= model.links().size() || frame >= data.link.size())
+    throw std::invalid_argument("frame index " + std::to_string(frame) + " out of range");
+  return data.link[frame];
+}
 
 }  // namespace predik

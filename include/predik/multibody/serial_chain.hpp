@@ -248,12 +248,6 @@ inline const FrameState<typename Chain::Scalar>& serial_frame_state(const Chain&
   return frame <= Chain::num_joints ? data.link[frame] : data.extra[frame - Chain::num_joints - 1];
 }
 
-inline void check_order(int requested, int computed) {
-  if (requested > computed)
-    throw std::invalid_argument("frame_jacobians of order " + std::to_string(requested) +
-                                " needs forward_kinematics with that many derivatives of q (last call had " +
-                                std::to_string(computed < 0 ? 0 : computed) + (computed < 0 ? ", none made)" : ")"));
-}
 
 }  // namespace detail
 

@@ -27,6 +27,7 @@
 #include <algorithm>
 #include <charconv>
 #include <cmath>
+#include <filesystem>
 #include <fstream>
 #include <map>
 #include <set>
@@ -351,6 +352,8 @@ inline KinematicTree<double> load_urdf_string(const std::string& xml, const std:
 
 /// Loads the URDF file at `path`. Throws UrdfError naming the file.
 inline KinematicTree<double> load_urdf_file(const std::string& path) {
+  std::error_code ec;
+  if (std::filesystem::is_directory(path, ec)) throw UrdfError("cannot read URDF file '" + path + "': it is a directory");
   std::ifstream in(path, std::ios::binary);
   if (!in) throw UrdfError("cannot open URDF file '" + path + "'");
   std::ostringstream text;

@@ -14,6 +14,8 @@
 ///   p_child^{(k)} = p_parent^{(k)} + r^{(k)} + sum_i binom(k, i) z^{(i)} q^{(k-i)}.
 
 #include <cmath>
+#include <stdexcept>
+#include <string>
 
 #include "predik/multibody/frame_state.hpp"
 #include "predik/multibody/joints.hpp"
@@ -137,6 +139,13 @@ inline void jacobian_column(const AxisDerivatives<S>& z, const FrameState<S>& jo
       }
     }
   }
+}
+
+inline void check_order(int requested, int computed) {
+  if (requested > computed)
+    throw std::invalid_argument("frame_jacobians of order " + std::to_string(requested) +
+                                " needs forward_kinematics with that many derivatives of q (last call had " +
+                                std::to_string(computed < 0 ? 0 : computed) + (computed < 0 ? ", none made)" : ")"));
 }
 
 }  // namespace predik::detail
