@@ -1,6 +1,337 @@
-// Placeholder: the 'planar4' subcommand is not registered yet (see its issue).
+// `predik planar4`: the planar experiment of Sec. IV-A/B (see planar4_experiment.hpp),
+// CSV per method, gnuplot figures in the layout of Figs. 5-8, metrics.md, and a
+// parameter study / ablation / future-Jacobian accuracy (--study DIR).
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include <fmt/format.h>
+
 #include "commands.hpp"
+#include "planar4_experiment.hpp"
 
 namespace predik::cli {
-void add_planar4_command(CLI::App&) {}
+namespace {
+
+namespace fs = std::filesystem;
+using namespace predik::planar4;
+
+struct Args {
+  std::string method;
+  bool all = false;
+  std::string out = "planar4_out";
+  std::string study;
+  Options o;
+};
+
+void ensure_dir(const std::string& dir) {
+  std::error_code ec;
+  fs::create_directories(dir, ec);
+  if (ec || !fs::is_directory(dir)) throw Error("planar4: cannot create output directory '" + dir + "'");
+}
+
+std::ofstream open_out(const std::string& path) {
+  std::ofstream f(path);
+  if (!f) throw Error("planar4: cannot write '" + path + "'");
+  return f;
+}
+
+bool have_gnuplot() {
+  static const bool ok = std::system("gnuplot --version > /dev/null 2>&1") == 0;
+  return ok;
+}
+
+/// Runs gnuplot on `script` (written next to the figure); warns when gnuplot is missing or fails.
+void run_gnuplot(const std::string& script) {
+  if (!have_gnuplot()) {
+    std::fprintf(stderr, "predik planar4: warning: gnuplot not found, wrote %s but no PNG\n", script.c_str());
+    return;
+  }
+  const std::string cmd = "gnuplot '" + script + "'";
+  if (std::system(cmd.c_str()) != 0)
+    std::fprintf(stderr, "predik planar4: warning: gnuplot failed on %s\n", script.c_str());
+}
+
+void write_csv(const Run& r, const std::string& path) {
+  auto f = open_out(path);
+  f << "t,ex,ey,q1,q2,q3,q4,dq1,dq2,dq3,dq4,ddq1,ddq2,ddq3,ddq4\n";
+  for (const Row& row : r.rows) {
+    f << fmt::format("{:.3f},{:.10g},{:.10g}", row.t, row.e.x(), row.e.y());
+    for (int i = 0; i < 4; ++i) f << fmt::format(",{:.10g}", row.q[i]);
+    for (int i = 0; i < 4; ++i) f << fmt::format(",{:.10g}", row.dq[i]);
+    for (int i = 0; i < 4; ++i) f << fmt::format(",{:.10g}", row.ddq[i]);
+    f << "\n";
+  }
+}
+
+std::string title_of(Method m) {
+  switch (m) {
+    case Method::standard: return "standard IK (Eq. 1-2)";
+    case Method::explicit_step: return "explicit next-step IK (baseline [10])";
+    case Method::newmark: return "predictive IK, Newmark-beta";
+    case Method::bspline: return "predictive IK, cubic B-spline (N_B = 5, N = 8)";
+  }
+  return "";
+}
+
+/// Figs. 5-8 layout: tracking error, joint velocities, joint accelerations against time.
+void plot_method(const std::string& dir, Method m, const Options& o) {
+  const std::string name = method_name(m);
+  const std::string script = dir + "/" + name + ".gp";
+  auto f = open_out(script);
+  f << "set terminal pngcairo size 1500,420 font 'Sans,10'\n"
+    << "set output '" << dir << "/" << name << ".png'\n"
+    << "set datafile separator ','\n"
+    << "set key top right box opaque\n"
+    << "set grid\n"
+    << "set multiplot layout 1,3 title '" << title_of(m)
+    << fmt::format(" (K = {:g}, lambda = {:g}, Q_qdot = {:g} I, Q_qddot = {:g} I)' font 'Sans,12'\n", o.K, o.lambda,
+                   o.w_vel, m == Method::standard ? 0.0 : o.w_acc)
+    << "set xlabel 'time t (s)'\n"
+    << "set title 'tracking error e = r - p'\nset ylabel 'error (m)'\n"
+    << "plot '" << dir << "/" << name << ".csv' every ::1 using 1:2 with lines lw 2 title 'e_x', '' every ::1 using 1:3 with lines lw 2 title 'e_y'\n"
+    << "set title 'joint velocities (limit +-" << o.velocity_limit << " rad/s dashed)'\nset ylabel 'velocity (rad/s)'\n"
+    << fmt::format("set yrange [-{0}:{0}]\n", 1.25 * o.velocity_limit)
+    << fmt::format("plot {0} with lines dt 2 lc 'black' notitle, -{0} with lines dt 2 lc 'black' notitle", o.velocity_limit);
+  for (int i = 0; i < 4; ++i) f << ", '" << dir << "/" << name << ".csv' every ::1 using 1:" << 8 + i << " with lines lw 1.5 title 'dq" << i + 1 << "'";
+  f << "\nset autoscale y\n"
+    << "set title 'joint accelerations'\nset ylabel 'acceleration (rad/s^2)'\nplot ";
+  for (int i = 0; i < 4; ++i) f << (i ? ", " : "") << "'" << dir << "/" << name << ".csv' every ::1 using 1:" << 12 + i << " with lines lw 1.5 title 'ddq" << i + 1 << "'";
+  f << "\nunset multiplot\n";
+  f.close();
+  run_gnuplot(script);
+}
+
+void plot_comparison(const std::string& dir, const std::vector<Method>& methods) {
+  const std::string script = dir + "/comparison.gp";
+  auto f = open_out(script);
+  f << "set terminal pngcairo size 1500,420 font 'Sans,10'\n"
+    << "set output '" << dir << "/comparison.png'\n"
+    << "set datafile separator ','\nset grid\nset key top left box opaque\nset xlabel 'time t (s)'\n"
+    << "set multiplot layout 1,3 title 'planar 4-DoF arm: all methods' font 'Sans,12'\n"
+    << "set title 'tracking error norm |e|'\nset ylabel '|e| (m)'\nset logscale y\nplot ";
+  for (std::size_t k = 0; k < methods.size(); ++k)
+    f << (k ? ", " : "") << "'" << dir << "/" << method_name(methods[k]) << ".csv' every ::1 using 1:(sqrt($2**2+$3**2)+1e-9) with lines lw 1.5 title '" << method_name(methods[k]) << "'";
+  f << "\nset title 'velocity of joint 2'\nset ylabel 'dq2 (rad/s)'\nunset logscale y\nplot ";
+  for (std::size_t k = 0; k < methods.size(); ++k)
+    f << (k ? ", " : "") << "'" << dir << "/" << method_name(methods[k]) << ".csv' every ::1 using 1:9 with lines lw 1.5 title '" << method_name(methods[k]) << "'";
+  f << "\nset title 'largest joint acceleration max_i |ddq_i|'\nset ylabel 'rad/s^2'\nset logscale y\nplot ";
+  for (std::size_t k = 0; k < methods.size(); ++k)
+    f << (k ? ", " : "") << "'" << dir << "/" << method_name(methods[k]) << ".csv' every ::1 using 1:((abs($12)>abs($13)?abs($12):abs($13))>(abs($14)>abs($15)?abs($14):abs($15))?(abs($12)>abs($13)?abs($12):abs($13)):(abs($14)>abs($15)?abs($14):abs($15)))+1e-6) with lines lw 1.5 title '" << method_name(methods[k]) << "'";
+  f << "\nunset multiplot\n";
+  f.close();
+  run_gnuplot(script);
+}
+
+std::string metrics_header() {
+  return "| method | max \\|e\\| for t >= 2 s (m) | max \\|e\\| (m) | TV of qdot (rad/s) | sign changes of dqdot | RMS qddot (rad/s^2) | peak \\|qddot\\| (rad/s^2) | max \\|qdot\\| (rad/s) | median step (us) | status |\n"
+         "|---|---|---|---|---|---|---|---|---|---|\n";
+}
+
+std::string metrics_row(const std::string& label, const Run& r, const Metrics& m) {
+  std::string status(to_string(r.status));
+  if (r.failed_step >= 0) status += fmt::format(" at step {}", r.failed_step);
+  return fmt::format("| {} | {:.4g} | {:.4g} | {:.4g} | {} | {:.4g} | {:.4g} | {:.6f} | {:.1f} | {} |\n", label,
+                     m.max_error_after_2s, m.max_error, m.velocity_tv, m.velocity_sign_changes, m.acc_rms, m.acc_peak,
+                     m.max_velocity, m.median_step_us, status);
+}
+
+void run_main(const Args& a) {
+  std::vector<Method> methods;
+  if (a.all) {
+    methods.assign(std::begin(all_methods), std::end(all_methods));
+  } else {
+    const auto m = parse_method(a.method);
+    if (!m) throw Error("planar4: unknown --method '" + a.method + "' (standard, explicit, newmark, bspline)");
+    methods.push_back(*m);
+  }
+  ensure_dir(a.out);
+  std::string md = "# planar4 metrics\n\n";
+  md += fmt::format("Defaults of the issue unless overridden: K = {:g}, lambda = {:g}, Q_qdot = {:g} I, Q_qddot = {:g} I, "
+                    "beta = {:g}, gamma = {:g}, N_B = 5, h = {:g} s, N = 8, dt = {:g} s, {} steps.\n\n",
+                    a.o.K, a.o.lambda, a.o.w_vel, a.o.w_acc, a.o.beta, a.o.gamma, a.o.h, a.o.dt, a.o.steps);
+  md += metrics_header();
+  for (Method m : methods) {
+    const Run r = run(m, a.o);
+    const Metrics mt = metrics(r);
+    const std::string csv = a.out + "/" + method_name(m) + ".csv";
+    write_csv(r, csv);
+    plot_method(a.out, m, a.o);
+    md += metrics_row(method_name(m), r, mt);
+    std::printf("%-9s max|e|(t>=2s) = %.4g m, TV(qdot) = %.4g, RMS qddot = %.4g, peak |qddot| = %.4g, max|qdot| = %.6f, median step = %.1f us%s\n",
+                method_name(m), mt.max_error_after_2s, mt.velocity_tv, mt.acc_rms, mt.acc_peak, mt.max_velocity,
+                mt.median_step_us, r.status == QpStatus::optimal ? "" : (" [" + std::string(to_string(r.status)) + "]").c_str());
+  }
+  if (methods.size() > 1) plot_comparison(a.out, methods);
+  md += "\nMetrics: |e| = |r(t_{k+1}) - p(q_{k+1})|; TV = sum_k sum_i |qdot_{k+1,i} - qdot_{k,i}| with qdot_0 = 0; "
+        "sign changes count k, i where qdot_{k+1,i} - qdot_{k,i} changes sign (chattering); RMS over all rows and joints; "
+        "step time = one ik.step() (kinematics, assembly, solve) on this machine.\n";
+  auto f = open_out(a.out + "/metrics.md");
+  f << md;
+}
+
+/// K x Q_qddot study for every method, the Jacobian-prediction x integration ablation,
+/// and the accuracy of the future Jacobian along the standard-IK... along the Newmark trajectory.
+void run_study(const Args& a) {
+  const std::string dir = a.study;
+  ensure_dir(dir);
+  // 1. Parameter study.
+  const double Ks[] = {5, 10, 20, 50, 100};
+  const double Ws[] = {1e-5, 1e-4, 1e-3};
+  {
+    auto csv = open_out(dir + "/study.csv");
+    csv << "method,K,w_acc,max_err_after_2s,velocity_tv,acc_rms,acc_peak,max_velocity,status\n";
+    std::string md = "| method | K | Q_qddot | max \\|e\\| t>=2 s (m) | TV qdot | RMS qddot | peak \\|qddot\\| | max \\|qdot\\| | status |\n|---|---|---|---|---|---|---|---|---|\n";
+    for (Method m : all_methods)
+      for (double K : Ks)
+        for (double w : Ws) {
+          if (m == Method::standard && w != Ws[0]) continue;   // the standard IK has no Q_qddot
+          Options o = a.o;
+          o.K = K;
+          o.w_acc = w;
+          const Run r = run(m, o);
+          const Metrics mt = metrics(r);
+          std::string status(to_string(r.status));
+          if (r.failed_step >= 0) status += fmt::format(" at step {}", r.failed_step);
+          csv << fmt::format("{},{:g},{:g},{:.6g},{:.6g},{:.6g},{:.6g},{:.9f},{}\n", method_name(m), K, w,
+                             mt.max_error_after_2s, mt.velocity_tv, mt.acc_rms, mt.acc_peak, mt.max_velocity, status);
+          md += fmt::format("| {} | {:g} | {} | {:.4g} | {:.4g} | {:.4g} | {:.4g} | {:.6f} | {} |\n", method_name(m), K,
+                            m == Method::standard ? std::string("-") : fmt::format("{:g}", w), mt.max_error_after_2s,
+                            mt.velocity_tv, mt.acc_rms, mt.acc_peak, mt.max_velocity, status);
+        }
+    auto f = open_out(dir + "/study.md");
+    f << md;
+    const std::string script = dir + "/study.gp";
+    auto g = open_out(script);
+    g << "set terminal pngcairo size 1400,500 font 'Sans,10'\nset output '" << dir << "/study.png'\n"
+      << "set datafile separator ','\nset grid\nset logscale xy\nset key outside right\nset xlabel 'gain K (1/s)'\n"
+      << "set multiplot layout 1,2 title 'parameter study: K x Q_qddot (planar arm)' font 'Sans,12'\n"
+      << "set title 'max tracking error for t >= 2 s'\nset ylabel 'max |e| (m)'\nplot ";
+    auto series = [&](int col) {
+      bool first = true;
+      std::string s;
+      for (Method m : all_methods)
+        for (double w : Ws) {
+          if (m == Method::standard && w != Ws[0]) continue;
+          const std::string label = m == Method::standard ? std::string("standard") : fmt::format("{} Q_qddot={:g}", method_name(m), w);
+          s += fmt::format("{}'{}/study.csv' using ((strcol(1) eq '{}' && abs($3-{:g})<{:g}) ? $2 : NaN):{} with linespoints title '{}'",
+                           first ? "" : ", ", dir, method_name(m), w, w * 1e-3, col, label);
+          first = false;
+        }
+      return s;
+    };
+    g << series(4) << "\nset title 'total variation of joint velocities'\nset ylabel 'TV qdot (rad/s)'\nplot " << series(5)
+      << "\nunset multiplot\n";
+    g.close();
+    run_gnuplot(script);
+  }
+  // 2. Ablation: Jacobian prediction x integration at the defaults.
+  {
+    std::string md = metrics_header();
+    const std::pair<JacobianPrediction, const char*> preds[] = {{JacobianPrediction::frozen, "frozen"},
+                                                                {JacobianPrediction::first_order, "first order"},
+                                                                {JacobianPrediction::second_order, "second order"}};
+    for (Method m : {Method::explicit_step, Method::newmark})
+      for (const auto& [p, label] : preds) {
+        Options o = a.o;
+        o.jacobian = p;
+        const Run r = run(m, o);
+        md += metrics_row(fmt::format("{}, J {}", method_name(m), label), r, metrics(r));
+      }
+    auto f = open_out(dir + "/ablation.md");
+    f << md;
+  }
+  // 3. Future Jacobian accuracy |J_hat(tau) - J(q(t + tau))| along the Newmark trajectory.
+  {
+    Options o = a.o;
+    const Run r = run(Method::newmark, o);
+    const Chain chain = make_chain(o.velocity_limit);
+    Chain::Data d0(chain), d1(chain);
+    const auto tip = chain.frame_index("tip");
+    auto csv = open_out(dir + "/jacobian_accuracy.csv");
+    csv << "tau,frozen,first,second\n";
+    // Reference instants: every 0.2 s; prediction times tau = j dt, j = 1..80 (up to 0.4 s), along the run.
+    for (int j = 1; j <= 80; ++j) {
+      double err[3] = {0, 0, 0};
+      int count = 0;
+      for (std::size_t k0 = 0; k0 + std::size_t(j) < r.rows.size(); k0 += 40) {
+        const Row& a0 = r.rows[k0];
+        const Row& a1 = r.rows[k0 + std::size_t(j)];
+        const double tau = a1.t - a0.t;
+        forward_kinematics(chain, d0, a0.q, a0.dq, a0.ddq);
+        std::array<Chain::Jacobian, 3> J0;
+        frame_jacobians<2>(chain, d0, tip, J0);
+        forward_kinematics(chain, d1, a1.q);
+        std::array<Chain::Jacobian, 1> J1;
+        frame_jacobians<0>(chain, d1, tip, J1);
+        const JacobianPrediction ps[] = {JacobianPrediction::frozen, JacobianPrediction::first_order, JacobianPrediction::second_order};
+        for (int p = 0; p < 3; ++p) {
+          Chain::Jacobian Jh;
+          predict_jacobian(ps[p], tau, J0[0], J0[1], J0[2], Jh);
+          err[p] = std::max(err[p], (Jh - J1[0]).norm());
+        }
+        ++count;
+      }
+      if (count) csv << fmt::format("{:.4f},{:.6e},{:.6e},{:.6e}\n", j * o.dt, err[0], err[1], err[2]);
+    }
+    csv.close();
+    const std::string script = dir + "/jacobian_accuracy.gp";
+    auto g = open_out(script);
+    g << "set terminal pngcairo size 800,550 font 'Sans,10'\nset output '" << dir << "/jacobian_accuracy.png'\n"
+      << "set datafile separator ','\nset grid\nset logscale xy\nset key top left box opaque\n"
+      << "set title 'future Jacobian error along the Newmark planar trajectory (max over start times)'\n"
+      << "set xlabel 'prediction time tau (s)'\nset ylabel '|J_hat(tau) - J(q(t+tau))|_F'\n"
+      << "plot '" << dir << "/jacobian_accuracy.csv' every ::1 using 1:2 with linespoints title 'frozen', "
+      << "'' every ::1 using 1:3 with linespoints title 'first order', '' every ::1 using 1:4 with linespoints title 'second order (Eq. 7)', "
+      << "'' every ::1 using 1:(0.5*$1) with lines dt 2 title 'slope 1', '' every ::1 using 1:(0.5*$1**2) with lines dt 2 title 'slope 2', "
+      << "'' every ::1 using 1:(0.5*$1**3) with lines dt 2 title 'slope 3'\n";
+    g.close();
+    run_gnuplot(script);
+  }
+  std::printf("wrote %s/study.{csv,md,png}, %s/ablation.md, %s/jacobian_accuracy.{csv,png}\n", dir.c_str(), dir.c_str(), dir.c_str());
+}
+
+}  // namespace
+
+void add_planar4_command(CLI::App& app) {
+  auto args = std::make_shared<Args>();
+  CLI::App* sub = app.add_subcommand("planar4", "the planar 4-DoF experiment of Sec. IV-A/B (CSV, figures, metrics)");
+  auto* method = sub->add_option("--method", args->method, "standard | explicit | newmark | bspline");
+  auto* all = sub->add_flag("--all", args->all, "run every method and write the comparison figure");
+  method->excludes(all);
+  sub->add_option("--out", args->out, "output directory (default planar4_out)");
+  sub->add_option("--study", args->study, "write the K x Q_qddot study, the ablation and the Jacobian accuracy to DIR");
+  sub->add_option("--K", args->o.K, "error gain K (1/s), default 10");
+  sub->add_option("--lambda", args->o.lambda, "slack weight lambda, default 1000");
+  sub->add_option("--w-vel", args->o.w_vel, "Q_qdot = w I, default 1e-3");
+  sub->add_option("--w-acc", args->o.w_acc, "Q_qddot = w I, default 1e-4");
+  sub->add_option("--beta", args->o.beta, "Newmark beta, default 1/2");
+  sub->add_option("--gamma", args->o.gamma, "Newmark gamma, default 11/12");
+  sub->callback([args] {
+    const Args& a = *args;
+    auto positive = [](double v, const char* name) {
+      if (!(v > 0) || !std::isfinite(v)) throw Error(fmt::format("planar4: {} must be a positive number, got {:g}", name, v));
+    };
+    auto nonneg = [](double v, const char* name) {
+      if (!(v >= 0) || !std::isfinite(v)) throw Error(fmt::format("planar4: {} must be >= 0, got {:g}", name, v));
+    };
+    positive(a.o.lambda, "--lambda");
+    nonneg(a.o.K, "--K");
+    nonneg(a.o.w_vel, "--w-vel");
+    nonneg(a.o.w_acc, "--w-acc");
+    nonneg(a.o.beta, "--beta");
+    positive(a.o.gamma, "--gamma");
+    if (!a.study.empty()) {
+      run_study(a);
+      if (a.method.empty() && !a.all) return;
+    }
+    if (a.method.empty() && !a.all) throw Error("planar4: give --method METHOD, --all or --study DIR");
+    run_main(a);
+  });
+}
+
 }  // namespace predik::cli
