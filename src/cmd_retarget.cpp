@@ -1,6 +1,253 @@
-// Placeholder: the 'valve-demo' and 'retarget' subcommands are not registered yet.
+// The 'valve-demo' and 'retarget' subcommands (issue 5, paper Sec. IV-C).
+#include <charconv>
+#include <cmath>
+#include <cstdio>
+#include <memory>
+#include <numbers>
+#include <optional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
 #include "commands.hpp"
+#include "predik/multibody/urdf.hpp"
+#include "predik/retarget/plots.hpp"
+#include "predik/retarget/resample.hpp"
+#include "predik/retarget/retarget.hpp"
+#include "predik/retarget/target_csv.hpp"
+#include "predik/retarget/valve_demo.hpp"
 
 namespace predik::cli {
-void add_retarget_commands(CLI::App&) {}
+namespace {
+
+std::vector<std::string> split_list(const std::string& text) {
+  std::vector<std::string> out;
+  std::size_t start = 0;
+  for (;;) {
+    const std::size_t comma = text.find(',', start);
+    out.push_back(text.substr(start, comma == std::string::npos ? std::string::npos : comma - start));
+    if (comma == std::string::npos) return out;
+    start = comma + 1;
+  }
+}
+
+double parse_number(const std::string& option, const std::string& text) {
+  double value = 0;
+  const char* first = text.data();
+  const char* last = text.data() + text.size();
+  if (first != last && *first == '+') ++first;
+  const auto [ptr, ec] = std::from_chars(first, last, value);
+  if (text.empty() || ec != std::errc() || ptr != last || !std::isfinite(value))
+    throw Error(option + ": '" + text + "' is not a finite number");
+  return value;
+}
+
+struct ValveDemoArgs {
+  std::string out;
+  std::string frames = "l_hand,r_hand";
+  std::string center;
+  ValveDemoOptions options;
+};
+
+void run_valve_demo(const ValveDemoArgs& args) {
+  ValveDemoOptions o = args.options;
+  const std::vector<std::string> frames = split_list(args.frames);
+  if (frames.size() != 2 || frames[0].empty() || frames[1].empty())
+    throw Error("--frames: expected LEFT,RIGHT (two frame names), got '" + args.frames + "'");
+  o.left_frame = frames[0];
+  o.right_frame = frames[1];
+  if (!args.center.empty()) {
+    const std::vector<std::string> xyz = split_list(args.center);
+    if (xyz.size() != 3) throw Error("--center: expected X,Y,Z (metres), got '" + args.center + "'");
+    for (int i = 0; i < 3; ++i) o.center[i] = parse_number("--center", xyz[static_cast<std::size_t>(i)]);
+  }
+  const TargetMotion motion = valve_demo(o);
+  write_target_csv(args.out, motion);
+  std::fprintf(stderr, "predik valve-demo: %zu samples of %s and %s at %g Hz over %g s written to %s\n",
+               motion.sample_count(), o.left_frame.c_str(), o.right_frame.c_str(), o.rate, o.duration,
+               args.out.c_str());
+}
+
+struct RetargetArgs {
+  std::string urdf;
+  std::string targets;
+  std::string method = "newmark";
+  std::string tasks = "pose";
+  std::string out = "retarget_out";
+  int snapshots = 5;
+  bool compare = true;
+  bool plots = true;
+  RetargetOptions options;
+};
+
+std::string metrics_row(const std::string& label, const RetargetMetrics& m) {
+  std::ostringstream s;
+  s.setf(std::ios::fixed);
+  s.precision(2);
+  s << "| " << label;
+  for (const auto& f : m.frames)
+    s << " | " << 1e3 * f.position_rms << " / " << 1e3 * f.position_max << " | "
+      << f.rotation_rms * 180 / std::numbers::pi << " / " << f.rotation_max * 180 / std::numbers::pi;
+  s.precision(1);
+  s << " | " << m.acceleration_rms << " / " << m.acceleration_peak << " | " << m.jerk_rms << " / " << m.jerk_peak
+    << " | " << m.limit_violations() << " | " << m.failed_steps << " | " << m.step_median_us << " / "
+    << m.step_mean_us << " |\n";
+  return s.str();
+}
+
+std::string metrics_header(const RetargetMetrics& m) {
+  std::string h = "| method";
+  std::string rule = "| ---";
+  for (const auto& f : m.frames) {
+    h += " | " + f.name + " pos. error RMS / max (mm) | " + f.name + " rot. error RMS / max (deg)";
+    rule += " | --- | ---";
+  }
+  h += " | joint acc. RMS / peak (rad/s^2) | joint jerk RMS / peak (rad/s^3) | limit violations | failed steps | "
+       "step median / mean (us) |\n";
+  rule += " | --- | --- | --- | --- | --- |\n";
+  return h + rule;
+}
+
+/// Snapshots of the run's postures at evenly spaced instants (stick figures).
+void write_snapshots(const KinematicTree<double>& robot, const RetargetResult& r, const ResampledMotion& targets,
+                     const std::string& dir, int count, bool render) {
+  StickFigureModel fig;
+  for (std::size_t l = 0; l < robot.links().size(); ++l) fig.parent.push_back(robot.parent_link(l));
+  KinematicTreeData<double> data(robot);
+  std::vector<StickSnapshot> shots;
+  const std::size_t rows = r.t.size();
+  for (int i = 0; i < count; ++i) {
+    const std::size_t k = count == 1 ? 0 : (rows - 1) * static_cast<std::size_t>(i) / static_cast<std::size_t>(count - 1);
+    StickSnapshot s;
+    s.t = r.t[k];
+    forward_kinematics(robot, data, r.q.row(static_cast<Eigen::Index>(k)).transpose().eval());
+    for (std::size_t l = 0; l < robot.links().size(); ++l) s.origins.push_back(frame_placement(robot, data, l).p);
+    for (const auto& sample : targets.samples[k]) s.targets.push_back(sample.p);
+    shots.push_back(std::move(s));
+  }
+  const std::string script = write_stick_figure_plot(
+      dir, "snapshots", fig, shots, std::string("postures (") + to_string(r.method) + "), targets as crosses");
+  if (render && !run_gnuplot(script))
+    std::fprintf(stderr, "predik retarget: warning: gnuplot failed or is missing; script left in %s\n", script.c_str());
+}
+
+void run_retarget(const RetargetArgs& a) {
+  RetargetOptions o = a.options;
+  try {
+    o.method = parse_retarget_method(a.method);
+    o.tasks = parse_retarget_tasks(a.tasks);
+  } catch (const std::invalid_argument& e) {
+    throw Error(std::string("--method/--tasks: ") + e.what());
+  }
+  if (!(o.dt > 0)) throw Error("--dt: must be positive");
+  o.progress = true;
+  const KinematicTree<double> robot = load_urdf_file(a.urdf);
+  const TargetMotion motion = read_target_csv(a.targets);
+  for (const auto& name : motion.frames) {
+    bool found = false;
+    for (const auto& link : robot.links()) found = found || link.name == name;
+    if (!found)
+      throw Error(a.targets + ": target frame '" + name + "' is not a link of the robot in " + a.urdf);
+  }
+  const ResampledMotion targets = resample(motion, o.dt);
+  std::filesystem::create_directories(a.out);
+
+  const RetargetResult main_run = retarget(robot, targets, o);
+  const RetargetMetrics main_metrics = compute_metrics(main_run, o.dt);
+  write_joints_csv(a.out + "/joints.csv", main_run);
+  std::vector<VelocityPanel> panels;
+  std::optional<RetargetMetrics> standard_metrics;
+  if (a.compare && o.method != RetargetMethod::standard) {
+    RetargetOptions so = o;
+    so.method = RetargetMethod::standard;
+    const RetargetResult standard = retarget(robot, targets, so);
+    standard_metrics = compute_metrics(standard, o.dt);
+    write_joints_csv(a.out + "/joints_standard.csv", standard);
+    panels.push_back({a.out + "/joints_standard.csv", "standard IK"});
+  }
+  panels.push_back({a.out + "/joints.csv", std::string("predictive IK, ") + to_string(o.method)});
+
+  std::ofstream md(a.out + "/metrics.md");
+  if (!md) throw Error("cannot write '" + a.out + "/metrics.md'");
+  md << "# Retargeting metrics\n\n"
+     << "- robot: `" << a.urdf << "` (" << robot.nv() << " joints); targets: `" << a.targets << "` ("
+     << motion.sample_count() << " samples over " << motion.t.back() - motion.t.front() << " s, resampled at dt = "
+     << o.dt << " s: " << targets.step_count() << " steps)\n"
+     << "- tasks: " << a.tasks << " of";
+  for (const auto& f : motion.frames) md << " `" << f << "`";
+  md << "; K = " << o.gain << ", lambda = " << o.slack_weight << ", Q_qdot = " << o.velocity_weight
+     << " I, Q_qddot = " << o.acceleration_weight << " I (not for the standard IK)"
+     << ", Q_q = " << o.posture_weight << " I\n"
+     << "- initial posture: " << main_run.initial_posture << "\n"
+     << "- errors are against the (resampled) targets; acceleration and jerk are finite differences of the joint "
+        "velocities; a limit violation is a (joint, instant) outside its position, velocity or acceleration limit\n\n"
+     << metrics_header(main_metrics);
+  if (standard_metrics) md << metrics_row("standard", *standard_metrics);
+  md << metrics_row(to_string(o.method), main_metrics);
+  md.close();
+
+  if (a.plots) {
+    double vmax = 0;
+    for (Eigen::Index i = 0; i < main_run.velocity_limit.size(); ++i)
+      if (std::isfinite(main_run.velocity_limit[i])) vmax = std::max(vmax, main_run.velocity_limit[i]);
+    const std::string vel = write_velocity_plot(a.out, "velocities", panels, main_run.joint_names.size(), 0.0);
+    if (!run_gnuplot(vel))
+      std::fprintf(stderr, "predik retarget: warning: gnuplot failed or is missing; script left in %s\n", vel.c_str());
+    write_snapshots(robot, main_run, targets, a.out, a.snapshots, true);
+  }
+  std::printf("%s", (metrics_header(main_metrics) + (standard_metrics ? metrics_row("standard", *standard_metrics) : "") +
+                     metrics_row(to_string(o.method), main_metrics)).c_str());
+  if (main_metrics.limit_violations() != 0)
+    std::fprintf(stderr, "predik retarget: warning: %d limit violations\n", main_metrics.limit_violations());
+}
+
+}  // namespace
+
+void add_retarget_commands(CLI::App& app) {
+  auto args = std::make_shared<ValveDemoArgs>();
+  CLI::App* demo = app.add_subcommand(
+      "valve-demo",
+      "Write a seeded synthetic valve-opening motion (two hands turning a wheel) as a target-motion CSV");
+  demo->add_option("--out", args->out, "output CSV file")->required();
+  demo->add_option("--frames", args->frames, "LEFT,RIGHT hand frame names")->capture_default_str();
+  demo->add_option("--center", args->center,
+                   "X,Y,Z wheel center in the robot base frame, m (default 0.30,0,0.36: the shipped hrp4_upper)");
+  demo->add_option("--radius", args->options.radius, "wheel radius, m")->capture_default_str();
+  demo->add_option("--amplitude", args->options.amplitude_deg, "turning amplitude, deg")->capture_default_str();
+  demo->add_option("--cycles", args->options.cycles, "back-and-forth cycles over the duration")->capture_default_str();
+  demo->add_option("--duration", args->options.duration, "duration, s")->capture_default_str();
+  demo->add_option("--rate", args->options.rate, "sample rate, Hz")->capture_default_str();
+  demo->add_option("--noise-pos", args->options.noise_pos, "position noise std per axis, m")->capture_default_str();
+  demo->add_option("--noise-rot", args->options.noise_rot_deg, "rotation noise std per axis, deg")->capture_default_str();
+  demo->add_option("--seed", args->options.seed, "random seed (std::mt19937_64)")->capture_default_str();
+  demo->callback([args] { run_valve_demo(*args); });
+
+  auto ra = std::make_shared<RetargetArgs>();
+  CLI::App* rt = app.add_subcommand(
+      "retarget", "Convert a target-motion CSV (hand poses) into joint trajectories of a URDF robot with the predictive IK");
+  rt->add_option("--urdf", ra->urdf, "robot description")->required();
+  rt->add_option("--targets", ra->targets, "target-motion CSV (t, then F.px..F.qz per frame F, a link name)")->required();
+  rt->add_option("--method", ra->method, "standard | newmark | bspline")->capture_default_str();
+  rt->add_option("--tasks", ra->tasks, "position | pose")->capture_default_str();
+  rt->add_option("--out", ra->out, "output directory")->capture_default_str();
+  rt->add_option("--dt", ra->options.dt, "IK time step, s")->capture_default_str();
+  rt->add_option("--gain", ra->options.gain, "K of the error dynamics, 1/s")->capture_default_str();
+  rt->add_option("--slack-weight", ra->options.slack_weight, "lambda")->capture_default_str();
+  rt->add_option("--vel-weight", ra->options.velocity_weight, "Q_qdot = w I")->capture_default_str();
+  rt->add_option("--acc-weight", ra->options.acceleration_weight, "Q_qddot = w I")->capture_default_str();
+  rt->add_option("--posture-weight", ra->options.posture_weight, "Q_q = w I towards the initial posture")->capture_default_str();
+  rt->add_option("--acc-limit", ra->options.acceleration_limit, "acceleration limit for joints without one, rad/s^2")
+      ->capture_default_str();
+  rt->add_option("--knot-spacing", ra->options.knot_spacing, "B-spline h, s")->capture_default_str();
+  rt->add_option("--pre-roll", ra->options.pre_roll, "s of standard IK onto the first target before t0")->capture_default_str();
+  rt->add_option("--snapshots", ra->snapshots, "number of posture snapshots")->capture_default_str();
+  rt->add_flag("!--no-compare", ra->compare, "do not also run the standard IK for the comparison");
+  rt->add_flag("!--no-plots", ra->plots, "do not write or render the figures");
+  rt->callback([ra] { run_retarget(*ra); });
+}
+
 }  // namespace predik::cli

@@ -293,9 +293,12 @@ TEST_CASE("valve demo: seeded, reproducible, on the rim, and at rest at both end
     CHECK(l.x() == doctest::Approx(clean.center.x()));        // in the wheel plane
     const double theta = valve_angle(clean, m.t[k]);
     max_theta = std::max(max_theta, std::abs(theta));
-    // left hand at angle 90 deg + theta; orientation Rx(theta) R_grip
-    CHECK(std::atan2(l.z() - clean.center.z(), l.y() - clean.center.y()) ==
-          doctest::Approx(std::numbers::pi / 2 + theta));
+    // left hand at rim angle theta from +y (the robot's left), right hand
+    // opposite; both oriented Rx(theta) R_grip
+    CHECK(l.y() - clean.center.y() == doctest::Approx(clean.radius * std::cos(theta)));
+    CHECK(l.z() - clean.center.z() == doctest::Approx(clean.radius * std::sin(theta)));
+    CHECK(l.y() > clean.center.y() + 0.4 * clean.radius);   // |theta| <= 60 deg
+    CHECK(r.y() < clean.center.y() - 0.4 * clean.radius);
     const Eigen::Quaterniond expected(Eigen::AngleAxisd(theta, Eigen::Vector3d::UnitX()).toRotationMatrix() *
                                       clean.grip_rotation);
     CHECK(rotation_distance(m.poses[k][0].q, expected) < 1e-12);

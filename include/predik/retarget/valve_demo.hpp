@@ -3,15 +3,15 @@
 /// A seeded synthetic valve-opening motion (stand-in for the motion-capture
 /// data of the paper's Sec. IV-C): two hands grip a wheel of radius r, whose
 /// plane faces the robot (its axis is the base x axis), at its 9 and 3
-/// o'clock points, and turn it back and forth:
+/// o'clock points (left hand at +y, right at -y), and turn it back and forth:
 ///
 ///   theta(t) = A w(t) sin(2 pi n t / D),  0 <= t <= D,
 ///
 /// with w a smooth ramp (quintic smoothstep, in over the first and out over
 /// the last ramp seconds) so the motion starts and ends at rest. A hand at
-/// rim angle a (left a = +90 deg, right a = -90 deg, measured from +y towards
-/// +z) is at c + r (0, cos(a + theta), sin(a + theta)) with orientation
-/// Rx(theta) R_grip: it turns with the wheel.
+/// rim angle a (left a = 0, right a = 180 deg, measured about +x from +y
+/// towards +z) is at c + r (0, cos(a + theta), sin(a + theta)) with
+/// orientation Rx(theta) R_grip: it turns with the wheel.
 ///
 /// Measurement noise, as a motion-capture system's: each position component
 /// gets N(0, sigma_p); each orientation is premultiplied by exp([delta]) with
@@ -71,7 +71,7 @@ inline double valve_angle(const ValveDemoOptions& o, double t) {
 /// Noise-free pose of the left (side = +1) or right (side = -1) hand at t.
 inline FramePose valve_hand_pose(const ValveDemoOptions& o, int side, double t) {
   const double theta = valve_angle(o, t);
-  const double a = side * std::numbers::pi / 2.0 + theta;
+  const double a = (side > 0 ? 0.0 : std::numbers::pi) + theta;
   FramePose pose;
   pose.p = o.center + o.radius * Eigen::Vector3d(0.0, std::cos(a), std::sin(a));
   pose.q = Eigen::Quaterniond(Eigen::AngleAxisd(theta, Eigen::Vector3d::UnitX()).toRotationMatrix() *
