@@ -9,3 +9,12 @@ test('ik_planar4',
     include_directories: ik_src_inc,
     link_with: test_main, dependencies: test_deps, cpp_args: test_args),
   suite: 'ik', timeout: 300)
+ik_json_dep = dependency('nlohmann_json')
+test('ik_predictive',
+  executable('test_ik_predictive', 'test_ik.cpp',
+    link_with: test_main, dependencies: test_deps + [ik_json_dep], cpp_args: test_args),
+  suite: 'ik', timeout: 300)
+test('ik_elimination',
+  executable('test_ik_elimination', 'test_ik_elimination.cpp',
+    link_with: test_main, dependencies: test_deps, cpp_args: test_args),
+  suite: 'ik', timeout: 300)

@@ -22,28 +22,20 @@ Eigen::Matrix<Scalar, 3, 1> rotation_log(const Eigen::Matrix<Scalar, 3, 3>& R) {
   const Scalar c = Scalar(0.5) * (R(0, 0) + R(1, 1) + R(2, 2) - Scalar(1));
   const Scalar s = sqrt(w.squaredNorm());
   const Scalar theta = atan2(s, c);
-  if (s > Scalar(1e-6)) {
-    if (c > Scalar(-0.99)) return (theta / s) * w;
-    // Near pi: axis from the symmetric part, R + R^T - (tr - 1) I = 2 (1 - c) a a^T.
-    Eigen::Matrix<Scalar, 3, 3> S = R + R.transpose();
-    S.diagonal().array() -= Scalar(2) * c;
-    int k = 0;
-    for (int i = 1; i < 3; ++i)
-      if (S(i, i) > S(k, k)) k = i;
-    Eigen::Matrix<Scalar, 3, 1> a = S.col(k) / sqrt(S(k, k));
-    a.normalize();
-    if (a.dot(w) < Scalar(0)) a = -a;
-    return theta * a;
+  if (c > Scalar(-0.99)) {
+    if (s > Scalar(1e-6)) return (theta / s) * w;
+    return (Scalar(1) + s * s / Scalar(6)) * w;   // theta / sin(theta) for a small angle
   }
-  if (c > Scalar(0)) return (Scalar(1) + s * s / Scalar(6)) * w;   // theta / sin(theta), small angle
-  // theta == pi exactly (w == 0): any consistent axis from the symmetric part.
+  // Near pi: the axis from the symmetric part, R + R^T - 2 cos(theta) I = 2 (1 - cos(theta)) a a^T,
+  // its sign from the skew part (which vanishes only at theta = pi exactly, where both signs are right).
   Eigen::Matrix<Scalar, 3, 3> S = R + R.transpose();
-  S.diagonal().array() += Scalar(2);
+  S.diagonal().array() -= Scalar(2) * c;
   int k = 0;
   for (int i = 1; i < 3; ++i)
     if (S(i, i) > S(k, k)) k = i;
   Eigen::Matrix<Scalar, 3, 1> a = S.col(k) / sqrt(S(k, k));
   a.normalize();
+  if (a.dot(w) < Scalar(0)) a = -a;
   return theta * a;
 }
 
