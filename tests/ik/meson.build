@@ -18,3 +18,8 @@ test('ik_elimination',
   executable('test_ik_elimination', 'test_ik_elimination.cpp',
     link_with: test_main, dependencies: test_deps, cpp_args: test_args),
   suite: 'ik', timeout: 300)
+test('ik_noalloc',
+  executable('test_ik_noalloc', 'test_ik_noalloc.cpp',
+    include_directories: ik_src_inc,
+    link_with: test_main, dependencies: test_deps, cpp_args: test_args),
+  suite: 'ik', timeout: 300)
