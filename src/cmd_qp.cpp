@@ -1,6 +1,84 @@
-// Placeholder: the 'qp' subcommand is not registered yet (see its issue).
+// `predik qp FILE.json [--solver active-set|slsqp]`: solves one QP of the JSON
+// format of io/qp_json.hpp and prints one JSON object on stdout:
+//   {"status", "objective" (including r), "x", "iterations", "solve_time_us", ...}
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <nlohmann/json.hpp>
+#include <string>
+
 #include "commands.hpp"
+#include "predik/io/qp_json.hpp"
+#include "predik/qp/active_set.hpp"
+#if defined(PREDIK_HAS_NLOPT) && PREDIK_HAS_NLOPT
+#include "predik/qp/nlopt_slsqp.hpp"
+#endif
 
 namespace predik::cli {
-void add_qp_command(CLI::App&) {}
+namespace {
+
+struct QpOptions {
+  std::string file;
+  std::string solver = "active-set";
+};
+
+template <class Solver>
+nlohmann::json run_solver(Solver& solver, const QpJsonFile& f) {
+  QpResult<double> result;
+  const auto t0 = std::chrono::steady_clock::now();
+  const QpStatus st = solver.solve(f.problem, result);
+  const auto t1 = std::chrono::steady_clock::now();
+  nlohmann::json out;
+  out["status"] = std::string(to_string(st));
+  const double obj = result.objective + f.r;
+  if (std::isfinite(obj)) out["objective"] = obj;
+  else out["objective"] = nullptr;
+  nlohmann::json x = nlohmann::json::array();
+  for (Eigen::Index i = 0; i < result.x.size(); ++i) {
+    if (std::isfinite(result.x(i))) x.push_back(result.x(i));
+    else x.push_back(nullptr);
+  }
+  out["x"] = x;
+  out["iterations"] = result.iterations;
+  out["solve_time_us"] = std::chrono::duration<double, std::micro>(t1 - t0).count();
+  return out;
+}
+
+void run_qp(const QpOptions& o) {
+  QpJsonFile f;
+  try {
+    f = read_qp_json(o.file);
+  } catch (const std::exception& e) {
+    throw Error(std::string("qp: ") + e.what());
+  }
+  nlohmann::json out;
+  if (o.solver == "active-set") {
+    ActiveSetSolver<double> solver(f.problem.num_variables(), f.problem.num_rows());
+    out = run_solver(solver, f);
+  } else if (o.solver == "slsqp") {
+#if defined(PREDIK_HAS_NLOPT) && PREDIK_HAS_NLOPT
+    NloptSlsqpSolver<double> solver;
+    out = run_solver(solver, f);
+#else
+    throw Error("qp: --solver slsqp: this predik was built without NLopt");
+#endif
+  } else {
+    throw Error("qp: unknown solver '" + o.solver + "' (expected active-set or slsqp)");
+  }
+  out["solver"] = o.solver;
+  if (!f.name.empty()) out["name"] = f.name;
+  std::printf("%s\n", out.dump().c_str());
+}
+
+}  // namespace
+
+void add_qp_command(CLI::App& app) {
+  auto opts = std::make_shared<QpOptions>();
+  CLI::App* sub = app.add_subcommand("qp", "Solve a QP given as JSON (P, q, r, A, l, u) and print the result as JSON");
+  sub->add_option("file", opts->file, "QP file (JSON, format of docs/qp.md)")->required();
+  sub->add_option("--solver", opts->solver, "active-set (default) or slsqp")
+      ->check(CLI::IsMember({"active-set", "slsqp"}));
+  sub->callback([opts] { run_qp(*opts); });
+}
+
 }  // namespace predik::cli

@@ -80,6 +80,10 @@ class ActiveSetSolver {
     u_.resize(nn);
     x_.resize(nn);
     xc_.resize(nn);
+    bw_.resize(nn);
+    e1_.resize(nn);
+    dx_.resize(nn);
+    du_.resize(nn);
     gk_.resize(nn);
     w_.resize(nn);
     act_id_.resize(nn);
@@ -93,6 +97,9 @@ class ActiveSetSolver {
   /// Solves `p` into `res` (see the file comment). Returns res.status.
   QpStatus solve(const Problem& p, Result& res) {
     info_ = ActiveSetInfo{};
+#ifdef PREDIK_QP_DEBUG
+    dbg_p_ = &p;
+#endif
     res.iterations = 0;
     const Eigen::Index n = p.num_variables();
     const Eigen::Index m = p.num_rows();
@@ -172,18 +179,25 @@ class ActiveSetSolver {
     if (st != QpStatus::optimal) {
       res.status = st;
       res.x = x_.head(n);
-      res.objective = p.objective(res.x);
+      res.objective = objective(p);
       return st;
     }
     // --- write the result ------------------------------------------------------
     res.x = x_.head(n);
     store_working_set(p, res);
-    res.objective = p.objective(res.x);
+    res.objective = objective(p);
     res.status = QpStatus::optimal;
     return res.status;
   }
 
  private:
+  /// 1/2 x^T H x + g^T x at x_ (no temporaries)
+  Scalar objective(const Problem& p) {
+    const Eigen::Index n = n_;
+    w_.head(n).noalias() = p.H * x_.head(n);
+    return Scalar(0.5) * x_.head(n).dot(w_.head(n)) + p.g.dot(x_.head(n));
+  }
+
   /// Writes W (sides, multipliers) into res.
   void store_working_set(const Problem& p, Result& res) const {
     const Eigen::Index n = n_;
@@ -361,6 +375,9 @@ class ActiveSetSolver {
     act_eq_(k) = eq;
     u_(k) = u;
     k_ = k + 1;
+#ifdef PREDIK_QP_DEBUG
+    check_factor(*dbg_p_, "add");
+#endif
   }
 
   /// Removes the constraint at position j of W.
@@ -392,8 +409,30 @@ class ActiveSetSolver {
       }
     }
     k_ = k - 1;
+#ifdef PREDIK_QP_DEBUG
+    check_factor(*dbg_p_, "drop");
+#endif
   }
 
+#ifdef PREDIK_QP_DEBUG
+  void check_factor(const Problem& p, const char* where) {
+    const Eigen::Index n = n_;
+    Eigen::MatrixXd Nm(n, k_);
+    for (Eigen::Index j = 0; j < k_; ++j) {
+      Eigen::VectorXd a(n);
+      const Eigen::Index c = act_id_(j);
+      if (c < n) a = Eigen::VectorXd::Unit(n, c); else a = p.A.row(c - n).transpose();
+      Nm.col(j) = act_side_(j) * a;
+    }
+    Eigen::MatrixXd Ld = L_.topLeftCorner(n, n);
+    Eigen::MatrixXd LN = Ld.template triangularView<Eigen::Lower>().solve(Nm);
+    Eigen::MatrixXd Ru = R_.topLeftCorner(k_, k_); for (Eigen::Index a = 0; a < k_; ++a) for (Eigen::Index b = 0; b < a; ++b) Ru(a, b) = 0;
+    Eigen::MatrixXd QR = Eigen::MatrixXd(Q_.topLeftCorner(n, n)).leftCols(k_) * Ru;
+    double e = (LN - QR).norm();
+    double o = (Q_.topLeftCorner(n, n).transpose() * Q_.topLeftCorner(n, n) - Eigen::MatrixXd::Identity(n, n)).norm();
+    if (e > 1e-10 || o > 1e-10) std::printf("FACTOR %s: k=%ld err=%g orth=%g\n", where, (long)k_, e, o);
+  }
+#endif
   bool is_active(Eigen::Index c) const {
     for (Eigen::Index j = 0; j < k_; ++j)
       if (act_id_(j) == c) return true;
@@ -427,6 +466,100 @@ class ActiveSetSolver {
     return Scalar(settings_.tolerance) * (Scalar(1) + (ab < Scalar(1e15) ? ab : Scalar(0)));
   }
 
+  /// Drops inequalities of W with u < -tol (most negative first, ties: first in W),
+  /// moving x to the minimizer over the reduced W: x' = x - u_j z, u' = u + u_j r
+  /// (keeps H x + gk = N u). Used after a warm start and after recompute().
+  QpStatus restore_dual(const Problem& p, int& iters, Scalar rel_tol) {
+    for (;;) {
+      Scalar umax(0);
+      for (Eigen::Index j = 0; j < k_; ++j) umax = std::max(umax, Scalar(std::abs(u_(j))));
+      const Scalar tol = rel_tol * (Scalar(1) + umax);
+      Eigen::Index jmin = -1;
+      Scalar umin = -tol;
+      for (Eigen::Index j = 0; j < k_; ++j)
+        if (!act_eq_(j) && u_(j) < umin) { umin = u_(j); jmin = j; }
+      if (jmin < 0) return QpStatus::optimal;
+      const Eigen::Index c = act_id_(jmin);
+      const int side = act_side_(jmin);
+      drop(jmin);
+      ++iters;
+      bool dep;
+      step(p, c, side, dep);
+      x_.head(n_) -= umin * z_.head(n_);
+      u_.head(k_) += umin * r_.head(k_);
+      if (iters > settings_.max_iterations) return QpStatus::max_iterations;
+    }
+  }
+
+  /// Solves the KKT system of W with the factors:  (H + rho I) xo - N_W uo = -gl,
+  /// N_W^T xo = bw.  With gh = L^{-1} gl and w = R^{-T} bw:
+  /// L^T xo = Q [w; -Q_2^T gh],  uo = R^{-1} (w + Q_1^T gh).  O(n^2).
+  void eqp(const VecN& gl, const VecN& bw, VecN& xo, VecN& uo) {
+    const Eigen::Index n = n_, k = k_;
+    for (Eigen::Index i = 0; i < n; ++i) v_(i) = (gl(i) - L_.row(i).head(i).dot(v_.head(i))) / L_(i, i);
+    d_.head(n).noalias() = Q_.topLeftCorner(n, n).transpose() * v_.head(n);
+    for (Eigen::Index i = 0; i < k; ++i) r_(i) = (bw(i) - R_.col(i).head(i).dot(r_.head(i))) / R_(i, i);
+    z_.head(k) = r_.head(k);
+    z_.segment(k, n - k) = -d_.segment(k, n - k);
+    w_.head(n).noalias() = Q_.topLeftCorner(n, n) * z_.head(n);
+    for (Eigen::Index i = n - 1; i >= 0; --i) {
+      const Scalar xi = w_(i) / L_(i, i);
+      xo(i) = xi;
+      w_.head(i) -= xi * L_.row(i).head(i).transpose();
+    }
+    w_.head(k) = r_.head(k) + d_.head(k);
+    for (Eigen::Index i = k - 1; i >= 0; --i) {
+      const Scalar ui = w_(i) / R_(i, i);
+      uo(i) = ui;
+      w_.head(i) -= ui * R_.col(i).head(i);
+    }
+  }
+
+  /// b of constraint (c, side) in the form n^T x >= b
+  Scalar rhs(const Problem& p, Eigen::Index c, int side) const {
+    return c < n_ ? (side > 0 ? p.lb(c) : -p.ub(c)) : (side > 0 ? p.lA(c - n_) : -p.uA(c - n_));
+  }
+
+  /// x, u of the minimizer over W computed afresh from the factors (no drift from
+  /// the accumulated steps), then `refinements` steps of iterative refinement on
+  /// the KKT residuals (which removes most of the error of an ill-conditioned H).
+  void recompute(const Problem& p, int refinements) {
+    const Eigen::Index n = n_, k = k_;
+    for (Eigen::Index j = 0; j < k; ++j) bw_(j) = rhs(p, act_id_(j), act_side_(j));
+    eqp(gk_, bw_, x_, u_);
+    for (int it = 0; it < refinements; ++it) {
+      // e1 = (H + rho I) x + gk - N u,  e2 = b - N^T x
+      e1_.head(n).noalias() = p.H * x_.head(n);
+      e1_.head(n) += rho_ * x_.head(n) + gk_.head(n);
+      for (Eigen::Index j = 0; j < k; ++j) {
+        const Eigen::Index c = act_id_(j);
+        const Scalar sg = act_side_(j) > 0 ? Scalar(1) : Scalar(-1);
+        Scalar nx;
+        if (c < n) {
+          e1_(c) -= sg * u_(j);
+          nx = sg * x_(c);
+        } else {
+          const auto a = p.A.row(c - n);
+          e1_.head(n) -= (sg * u_(j)) * a.transpose();
+          nx = sg * a.dot(x_.head(n));
+        }
+        bw_(j) = rhs(p, c, act_side_(j)) - nx;
+      }
+      // (H + rho I) dx - N du = -e1,  N^T dx = e2
+      eqp(e1_, bw_, dx_, du_);
+      x_.head(n) += dx_.head(n);
+      u_.head(k) += du_.head(k);
+    }
+  }
+
+  /// A dependent equality looked inconsistent: is it, once x is recomputed from W?
+  bool consistent_after_recompute(const Problem& p, Eigen::Index c) {
+    using std::abs;
+    recompute(p, 2);
+    const Scalar b = c < n_ ? p.lb(c) : p.lA(c - n_);
+    return abs(slack(p, c, 1)) <= feas_tol(b);
+  }
+
   /// One strictly convex QP with linear term gk_ (Goldfarb-Idnani dual method).
   QpStatus dual_solve(const Problem& p, Result& res, bool warm, int& iters) {
     const Eigen::Index n = n_, m = m_;
@@ -445,14 +578,12 @@ class ActiveSetSolver {
     for (Eigen::Index i = 0; i < n; ++i)
       if (p.lb(i) == p.ub(i)) {
         force_add(p, i, 1, true, bad);
-        ++iters;
-        if (bad) return QpStatus::infeasible;
+        if (bad && !consistent_after_recompute(p, i)) return QpStatus::infeasible;
       }
     for (Eigen::Index j = 0; j < m; ++j)
       if (p.lA(j) == p.uA(j) && row_norm_(j) > Scalar(0)) {
         force_add(p, n + j, 1, true, bad);
-        ++iters;
-        if (bad) return QpStatus::infeasible;
+        if (bad && !consistent_after_recompute(p, n + j)) return QpStatus::infeasible;
       }
     if (warm) {
       // previous working set, then restore dual feasibility (u >= 0 on inequalities)
@@ -464,27 +595,12 @@ class ActiveSetSolver {
         if (!(std::abs(b) < inf)) continue;
         if (c < n ? p.lb(c) == p.ub(c) : p.lA(c - n) == p.uA(c - n)) continue;
         force_add(p, c, side, false, bad);
-        ++iters;
       }
-      for (;;) {
-        Eigen::Index jmin = -1;
-        Scalar umin(0);
-        for (Eigen::Index j = 0; j < k_; ++j)
-          if (!act_eq_(j) && u_(j) < umin) { umin = u_(j); jmin = j; }
-        if (jmin < 0) break;
-        const Eigen::Index c = act_id_(jmin);
-        const int side = act_side_(jmin);
-        drop(jmin);
-        ++iters;
-        bool dep;
-        step(p, c, side, dep);
-        // x' = x - u_j z, u' = u + u_j r (keeps H x + g = N u on the reduced set)
-        x_.head(n) -= umin * z_.head(n);
-        u_.head(k_) += umin * r_.head(k_);
-        if (iters > settings_.max_iterations) return QpStatus::max_iterations;
-      }
+      const QpStatus st = restore_dual(p, iters, Scalar(0));
+      if (st != QpStatus::optimal) return st;
     }
     // main loop
+    bool fresh = false;   // x, u recomputed from W since the last step
     for (;;) {
       // most violated constraint, scaled by its normal; ties -> smallest index
       Eigen::Index pc = -1;
@@ -507,9 +623,19 @@ class ActiveSetSolver {
         const Scalar su = p.uA(j) - Ax_(j);
         if (su < -feas_tol(p.uA(j)) && -su / nr > worst) { worst = -su / nr; pc = n + j; pside = -1; }
       }
-      if (pc < 0) return QpStatus::optimal;
-      if (is_active(pc)) return QpStatus::numerical_issue;  // violated while in W: rounding
+      if (pc < 0 || is_active(pc)) {
+        // done, or a constraint of W drifted off (rounding): recompute x, u from W and rescan
+        if (fresh) return pc < 0 ? QpStatus::optimal : QpStatus::numerical_issue;
+        recompute(p, 2);
+        const QpStatus st = restore_dual(p, iters, Scalar(1e-13));
+        if (st != QpStatus::optimal) return st;
+        fresh = true;
+        continue;
+      }
+      const bool was_fresh = fresh;
+      fresh = false;
       Scalar up(0);
+      bool retry = false, moved = false;
       for (;;) {
         if (++iters > settings_.max_iterations) return QpStatus::max_iterations;
         bool dep;
@@ -527,7 +653,22 @@ class ActiveSetSolver {
         }
         const Scalar s = slack(p, pc, pside);
         const Scalar t2 = dep ? inf : -s / d2;
-        if (dep && l < 0) return QpStatus::infeasible;
+#ifdef PREDIK_QP_DEBUG
+        std::printf("p=%ld side=%d s=%g dep=%d d2=%g t1=%g l=%ld k=%ld\n", (long)pc, pside, double(s), int(dep), double(d2), double(t1), (long)l, (long)k_);
+#endif
+#ifdef PREDIK_QP_DEBUG
+        if (dep && l < 0) {
+          for (Eigen::Index j = 0; j < k_; ++j) std::printf("  W[%ld]: c=%d side=%d eq=%d u=%g r=%g slack=%g\n", (long)j, act_id_(j), act_side_(j), int(act_eq_(j)), double(u_(j)), double(r_(j)), double(slack(p, act_id_(j), act_side_(j))));
+        }
+#endif
+        if (dep && l < 0) {
+          // n_p = N r with r <= 0 on the inequalities: infeasible, unless the violation
+          // is drift; then recompute x, u from W (dropping p's partial steps) and rescan
+          if (was_fresh && !moved) return QpStatus::infeasible;
+          retry = true;
+          break;
+        }
+        moved = true;
         if (dep) {
           u_.head(k_) -= t1 * r_.head(k_);
           up += t1;
@@ -544,6 +685,12 @@ class ActiveSetSolver {
         }
         drop(l);
       }
+      if (retry) {
+        recompute(p, 2);
+        const QpStatus st = restore_dual(p, iters, Scalar(1e-13));
+        if (st != QpStatus::optimal) return st;
+        fresh = true;
+      }
     }
   }
 
@@ -554,7 +701,8 @@ class ActiveSetSolver {
     if (!(dn > Scalar(0))) return false;
     const Scalar tol = Scalar(1e-7);
     const Scalar hn = std::max(Scalar(1), p.H.template lpNorm<Eigen::Infinity>());
-    if ((p.H * dx).template lpNorm<Eigen::Infinity>() > tol * hn * dn) return false;
+    for (Eigen::Index i = 0; i < n_; ++i)
+      if (std::abs(p.H.row(i).dot(dx)) > tol * hn * dn) return false;
     if (!(p.g.dot(dx) < Scalar(0))) return false;
     const Scalar inf = std::numeric_limits<Scalar>::infinity();
     for (Eigen::Index i = 0; i < n_; ++i) {
@@ -570,6 +718,9 @@ class ActiveSetSolver {
     return true;
   }
 
+#ifdef PREDIK_QP_DEBUG
+  const Problem* dbg_p_ = nullptr;
+#endif
   QpSettings settings_{};
   ActiveSetInfo info_{};
   Eigen::Index cap_n_ = -1, cap_m_ = -1;
@@ -580,7 +731,7 @@ class ActiveSetSolver {
   Scalar fact_rho_ = Scalar(0);
   MatL L_;
   MatNN Q_, R_, Hc_;
-  VecN v_, d_, z_, r_, u_, x_, xc_, gk_, w_;
+  VecN v_, d_, z_, r_, u_, x_, xc_, gk_, w_, bw_, e1_, dx_, du_;
   Eigen::Matrix<int, N, 1> act_id_, act_side_;
   Eigen::Matrix<bool, N, 1> act_eq_;
   VecM Ax_, row_norm_;

@@ -1,0 +1,171 @@
+// QP benchmarks: ActiveSetSolver against NLopt SLSQP on IK-shaped QPs
+// (joints + slacks, joint box, J qd - s = b; warm and cold) and on the
+// Maros-Meszaros problems of /work/shared/qp. See docs/bench_qp.md.
+#include <benchmark/benchmark.h>
+
+#include <algorithm>
+#include <filesystem>
+#include <random>
+#include <string>
+#include <vector>
+
+#include "predik/io/qp_json.hpp"
+#include "predik/qp/active_set.hpp"
+#if defined(PREDIK_HAS_NLOPT) && PREDIK_HAS_NLOPT
+#include "predik/qp/nlopt_slsqp.hpp"
+#endif
+
+namespace {
+
+constexpr int kSequence = 64;   // problems in one receding-horizon sequence
+
+/// A sequence of IK-shaped QPs: nj joint velocities, ns slacks,
+///   minimize 1/2 reg |qd|^2 + 1/2 lambda |s|^2  s.t.  J qd - s = b,  -qd_max <= qd <= qd_max,
+/// where J and b drift slowly along the sequence (seeded).
+template <int N, int M>
+std::vector<predik::QpProblem<double, N, M>> ik_sequence(int nj, int ns, unsigned seed) {
+  std::mt19937_64 rng(seed);
+  std::normal_distribution<double> gauss(0.0, 1.0);
+  Eigen::MatrixXd J0(ns, nj), dJ(ns, nj);
+  Eigen::VectorXd b0(ns), db(ns);
+  for (int i = 0; i < ns; ++i) {
+    for (int c = 0; c < nj; ++c) {
+      J0(i, c) = gauss(rng);
+      dJ(i, c) = gauss(rng);
+    }
+    b0(i) = 1.5 * gauss(rng);
+    db(i) = gauss(rng);
+  }
+  std::vector<predik::QpProblem<double, N, M>> seq;
+  for (int t = 0; t < kSequence; ++t) {
+    const double s = 0.02 * t;
+    predik::QpProblem<double, N, M> p(nj + ns, ns);
+    p.H.setZero();
+    p.H.diagonal().head(nj).setConstant(1e-2);
+    p.H.diagonal().tail(ns).setConstant(1.0);
+    p.g.setZero();
+    p.A.leftCols(nj) = J0 + 0.2 * std::sin(s) * dJ;
+    p.A.rightCols(ns) = -Eigen::MatrixXd::Identity(ns, ns);
+    p.lA = b0 + 0.3 * std::cos(s) * db;
+    p.uA = p.lA;
+    p.lb.head(nj).setConstant(-0.3);
+    p.ub.head(nj).setConstant(0.3);
+    seq.push_back(p);
+  }
+  return seq;
+}
+
+template <class Solver, int N, int M>
+void run_sequence(benchmark::State& state, int nj, int ns, bool warm) {
+  const auto seq = ik_sequence<N, M>(nj, ns, 2026u + unsigned(nj));
+  Solver solver;
+  solver.reserve(nj + ns, ns);
+  solver.settings().warm_start = warm;
+  predik::QpResult<double, N, M> result(nj + ns, ns);
+  std::size_t t = 0;
+  long iterations = 0, failures = 0;
+  for (auto _ : state) {
+    const auto st = solver.solve(seq[t], result);
+    benchmark::DoNotOptimize(result.x.data());
+    iterations += result.iterations;
+    failures += st != predik::QpStatus::optimal;
+    t = (t + 1) % seq.size();
+  }
+  state.counters["iters"] = benchmark::Counter(double(iterations), benchmark::Counter::kAvgIterations);
+  state.counters["fail"] = benchmark::Counter(double(failures), benchmark::Counter::kAvgIterations);
+}
+
+// --- IK-shaped, active set --------------------------------------------------------
+void BM_Ik13_ActiveSet_Fixed_Warm(benchmark::State& s) {
+  run_sequence<predik::ActiveSetSolver<double, 13, 6>, 13, 6>(s, 7, 6, true);
+}
+void BM_Ik13_ActiveSet_Fixed_Cold(benchmark::State& s) {
+  run_sequence<predik::ActiveSetSolver<double, 13, 6>, 13, 6>(s, 7, 6, false);
+}
+BENCHMARK(BM_Ik13_ActiveSet_Fixed_Warm);
+BENCHMARK(BM_Ik13_ActiveSet_Fixed_Cold);
+
+/// n = nj + ns from the argument index: (2,2) (4,3) (7,6) (24,6) (48,12)
+void shape(int arg, int& nj, int& ns) {
+  static const int shapes[5][2] = {{2, 2}, {4, 3}, {7, 6}, {24, 6}, {48, 12}};
+  nj = shapes[arg][0];
+  ns = shapes[arg][1];
+}
+void BM_Ik_ActiveSet_Dynamic_Warm(benchmark::State& s) {
+  int nj, ns;
+  shape(int(s.range(0)), nj, ns);
+  s.SetLabel("n=" + std::to_string(nj + ns));
+  run_sequence<predik::ActiveSetSolver<double>, Eigen::Dynamic, Eigen::Dynamic>(s, nj, ns, true);
+}
+void BM_Ik_ActiveSet_Dynamic_Cold(benchmark::State& s) {
+  int nj, ns;
+  shape(int(s.range(0)), nj, ns);
+  s.SetLabel("n=" + std::to_string(nj + ns));
+  run_sequence<predik::ActiveSetSolver<double>, Eigen::Dynamic, Eigen::Dynamic>(s, nj, ns, false);
+}
+BENCHMARK(BM_Ik_ActiveSet_Dynamic_Warm)->DenseRange(0, 4);
+BENCHMARK(BM_Ik_ActiveSet_Dynamic_Cold)->DenseRange(0, 4);
+
+#if defined(PREDIK_HAS_NLOPT) && PREDIK_HAS_NLOPT
+void BM_Ik_Slsqp_Warm(benchmark::State& s) {
+  int nj, ns;
+  shape(int(s.range(0)), nj, ns);
+  s.SetLabel("n=" + std::to_string(nj + ns));
+  run_sequence<predik::NloptSlsqpSolver<double>, Eigen::Dynamic, Eigen::Dynamic>(s, nj, ns, true);
+}
+void BM_Ik_Slsqp_Cold(benchmark::State& s) {
+  int nj, ns;
+  shape(int(s.range(0)), nj, ns);
+  s.SetLabel("n=" + std::to_string(nj + ns));
+  run_sequence<predik::NloptSlsqpSolver<double>, Eigen::Dynamic, Eigen::Dynamic>(s, nj, ns, false);
+}
+BENCHMARK(BM_Ik_Slsqp_Warm)->DenseRange(0, 4)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_Ik_Slsqp_Cold)->DenseRange(0, 4)->Unit(benchmark::kMicrosecond);
+#endif
+
+// --- Maros-Meszaros ---------------------------------------------------------------
+template <class Solver>
+void run_file(benchmark::State& state, const predik::QpJsonFile& f) {
+  Solver solver;
+  solver.reserve(f.problem.num_variables(), f.problem.num_rows());
+  predik::QpResult<double> result;
+  long failures = 0;
+  for (auto _ : state) {
+    const auto st = solver.solve(f.problem, result);
+    benchmark::DoNotOptimize(result.x.data());
+    failures += st != predik::QpStatus::optimal;
+  }
+  state.counters["iters"] = double(result.iterations);
+  state.counters["fail"] = benchmark::Counter(double(failures), benchmark::Counter::kAvgIterations);
+}
+
+void register_maros_meszaros() {
+  const std::string dir = std::string(PREDIK_SHARED_DIR) + "/qp/maros_meszaros";
+  if (!std::filesystem::is_directory(dir)) return;
+  std::vector<std::string> files;
+  for (const auto& e : std::filesystem::directory_iterator(dir))
+    if (e.path().extension() == ".json") files.push_back(e.path().string());
+  std::sort(files.begin(), files.end());
+  for (const auto& file : files) {
+    const auto f = predik::read_qp_json(file);
+    benchmark::RegisterBenchmark(("BM_MM_ActiveSet/" + f.name).c_str(), [f](benchmark::State& s) {
+      run_file<predik::ActiveSetSolver<double>>(s, f);
+    })->Unit(benchmark::kMicrosecond);
+#if defined(PREDIK_HAS_NLOPT) && PREDIK_HAS_NLOPT
+    benchmark::RegisterBenchmark(("BM_MM_Slsqp/" + f.name).c_str(), [f](benchmark::State& s) {
+      run_file<predik::NloptSlsqpSolver<double>>(s, f);
+    })->Unit(benchmark::kMicrosecond);
+#endif
+  }
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  register_maros_meszaros();
+  benchmark::Initialize(&argc, argv);
+  if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
+  benchmark::RunSpecifiedBenchmarks();
+  benchmark::Shutdown();
+  return 0;
+}
