@@ -56,6 +56,7 @@ struct Options {
   int steps = 800;
   double velocity_limit = 0.5;
   bool eliminate_slack = false;
+  double solver_tolerance = 1e-12;   ///< QpSettings::tolerance (feasibility is met to about this, scaled)
   /// Jacobian prediction; empty: frozen for explicit (the baseline [10]), second order otherwise.
   std::optional<JacobianPrediction> jacobian;
 };
@@ -129,12 +130,9 @@ struct Metrics {
   int velocity_sign_changes = 0;   ///< sign changes of qdot_{k+1,i} - qdot_{k,i} (chattering), summed over joints
 };
 
-namespace detail {
-
-template <class Param>
-Run run_with(Method method, const Chain& chain, Param param, const Options& o, JacobianPrediction jac) {
-  const Eigen::Vector2d r0 = tip_position(chain, initial_q());
-  const Reference ref(r0);
+/// The task of the experiment: x-y of the tip along the Bezier reference.
+inline Task<double> make_task(const Chain& chain, const Options& o) {
+  const Reference ref(tip_position(chain, initial_q()));
   Task<double> task("tip", TaskKind::position,
                     [ref](const double& t, TaskReference<double>& out) {
                       out.pose.R.setIdentity();
@@ -144,15 +142,31 @@ Run run_with(Method method, const Chain& chain, Param param, const Options& o, J
                     },
                     o.K, o.lambda);
   task.axes = TaskAxes::linear("xy");
+  return task;
+}
+
+/// The IK of one method, reset to (q_0, 0, 0) at t = 0. `chain` must outlive it.
+template <class Param>
+PredictiveIK<Chain, Param, Solver> make_ik(Method method, const Chain& chain, Param param, const Options& o,
+                                           JacobianPrediction jac) {
   using IK = PredictiveIK<Chain, Param, Solver>;
   typename IK::Settings s;
   s.jacobian_prediction = jac;
   s.eliminate_slack = o.eliminate_slack;
   s.velocity_weight = Eigen::VectorXd::Constant(4, o.w_vel);
   s.acceleration_weight = Eigen::VectorXd::Constant(4, method == Method::standard ? 0.0 : o.w_acc);
-  IK ik(chain, std::move(param), {task}, s);
+  IK ik(chain, std::move(param), {make_task(chain, o)}, s);
+  ik.solver().settings().tolerance = o.solver_tolerance;
   ik.reset(0.0, initial_q(), Vec4::Zero(), Vec4::Zero());
+  return ik;
+}
 
+namespace detail {
+
+template <class Param>
+Run run_with(Method method, const Chain& chain, Param param, const Options& o, JacobianPrediction jac) {
+  const Reference ref(tip_position(chain, initial_q()));
+  auto ik = make_ik(method, chain, std::move(param), o, jac);
   Run run;
   run.method = method;
   run.rows.reserve(std::size_t(o.steps));

@@ -1,0 +1,178 @@
+// One PredictiveIK step (forward kinematics with J, Jdot, Jddot, QP assembly,
+// ActiveSetSolver warm-started solve, state update) for each method on the
+// planar arm of Sec. IV, the whole 800-step planar run with Newmark, and
+// Newmark / B-spline steps on a Panda tracking a moving 6-D pose, as a
+// compile-time 7-DoF SerialChain and as a KinematicTree loaded from URDF.
+#include <benchmark/benchmark.h>
+
+#include <cmath>
+
+#include "planar4_experiment.hpp"
+#include "predik/ik/ik.hpp"
+#include "predik/multibody/serial_chain.hpp"
+#include "predik/qp/active_set.hpp"
+#include "predik/trajectory/trajectory.hpp"
+#if defined(PREDIK_HAS_URDFDOM) && __has_include("predik/multibody/urdf.hpp")
+#include "predik/multibody/urdf.hpp"
+#define PREDIK_BENCH_URDF 1
+#endif
+
+using namespace predik;
+namespace p4 = predik::planar4;
+
+namespace {
+
+// ---- planar arm ----------------------------------------------------------
+template <class Param>
+void planar_step(benchmark::State& state, p4::Method method, Param param) {
+  const p4::Chain chain = p4::make_chain();
+  p4::Options o;
+  auto ik = p4::make_ik(method, chain, param, o,
+                        method == p4::Method::explicit_step ? JacobianPrediction::frozen : JacobianPrediction::second_order);
+  int k = 0;
+  for (auto _ : state) {
+    if (k == o.steps) {   // restart the 4 s experiment (cheap; keeps the mix of active sets realistic)
+      state.PauseTiming();
+      ik.reset(0.0, p4::initial_q(), p4::Vec4::Zero(), p4::Vec4::Zero());
+      k = 0;
+      state.ResumeTiming();
+    }
+    auto r = ik.step();
+    benchmark::DoNotOptimize(r);
+    ++k;
+  }
+}
+
+void BM_planar_standard(benchmark::State& s) { planar_step(s, p4::Method::standard, Euler<>(0.005)); }
+void BM_planar_explicit(benchmark::State& s) { planar_step(s, p4::Method::explicit_step, ExplicitNextStep<>(0.005)); }
+void BM_planar_newmark(benchmark::State& s) { planar_step(s, p4::Method::newmark, NewmarkBeta<>(0.005, 0.5, 11.0 / 12.0)); }
+void BM_planar_bspline(benchmark::State& s) { planar_step(s, p4::Method::bspline, CubicBSpline<5, 8>(0.005, 0.02)); }
+BENCHMARK(BM_planar_standard);
+BENCHMARK(BM_planar_explicit);
+BENCHMARK(BM_planar_newmark);
+BENCHMARK(BM_planar_bspline);
+
+/// The whole 800-step run (IK built once outside the loop, reset inside).
+void BM_planar_run_newmark(benchmark::State& state) {
+  const p4::Chain chain = p4::make_chain();
+  p4::Options o;
+  auto ik = p4::make_ik(p4::Method::newmark, chain, NewmarkBeta<>(0.005, 0.5, 11.0 / 12.0), o, JacobianPrediction::second_order);
+  for (auto _ : state) {
+    ik.reset(0.0, p4::initial_q(), p4::Vec4::Zero(), p4::Vec4::Zero());
+    for (int k = 0; k < o.steps; ++k) {
+      auto r = ik.step();
+      benchmark::DoNotOptimize(r);
+    }
+  }
+}
+BENCHMARK(BM_planar_run_newmark)->Unit(benchmark::kMicrosecond);
+
+// ---- Panda, 6-D pose -------------------------------------------------------
+// Joint origins of panda.urdf (franka_description via example-robot-data): rpy is a roll of +-pi/2.
+using PandaChain = SerialChain<double, RevoluteZ, RevoluteZ, RevoluteZ, RevoluteZ, RevoluteZ, RevoluteZ, RevoluteZ>;
+
+PandaChain make_panda_chain() {
+  const double h = M_PI / 2;
+  const double roll[7] = {0, -h, h, h, -h, h, h};
+  const double xyz[7][3] = {{0, 0, 0.333}, {0, 0, 0}, {0, -0.316, 0}, {0.0825, 0, 0}, {-0.0825, 0.384, 0}, {0, 0, 0}, {0.088, 0, 0}};
+  PandaChain::Placements pl;
+  for (int i = 0; i < 7; ++i) {
+    pl[std::size_t(i)].R = Eigen::AngleAxisd(roll[i], Eigen::Vector3d::UnitX()).toRotationMatrix();
+    pl[std::size_t(i)].p = Eigen::Vector3d(xyz[i][0], xyz[i][1], xyz[i][2]);
+  }
+  PandaChain c(pl);
+  Transform<double> flange = Transform<double>::Identity();
+  flange.p = Eigen::Vector3d(0, 0, 0.107);
+  c.add_frame("panda_link8", 6, flange);
+  c.set_velocity_limit((PandaChain::Vector() << 2.175, 2.175, 2.175, 2.175, 2.61, 2.61, 2.61).finished());
+  return c;
+}
+
+Eigen::Matrix<double, 7, 1> panda_q0() {
+  return (Eigen::Matrix<double, 7, 1>() << 0.0, -0.3, 0.0, -2.2, 0.0, 2.0, 0.785).finished();
+}
+
+/// A circle of radius 0.1 m in the y-z plane around the start pose, with a slow roll about the world z axis.
+/// q0 for a model with nv >= 7 (the URDF model also has the two finger coordinates, left at 0).
+template <class Model>
+Eigen::VectorXd panda_start(const Model& model) {
+  Eigen::VectorXd q = Eigen::VectorXd::Zero(model.nv());
+  q.head<7>() = panda_q0();
+  return q;
+}
+
+template <class Model>
+Task<double> panda_task(const Model& model) {
+  typename Model::Data d(model);
+  forward_kinematics(model, d, typename Model::Vector(panda_start(model)));
+  const Transform<double> start = frame_placement(model, d, model.frame_index("panda_link8"));
+  return Task<double>("panda_link8", TaskKind::pose,
+                      [start](const double& t, TaskReference<double>& out) {
+                        const double w = 1.0, r = 0.1, wz = 0.3;
+                        out.pose.p = start.p + Eigen::Vector3d(0, r * std::sin(w * t), r * (std::cos(w * t) - 1));
+                        out.pose.R = Eigen::AngleAxisd(0.2 * std::sin(wz * t), Eigen::Vector3d::UnitZ()).toRotationMatrix() * start.R;
+                        out.velocity << 0, 0, 0.2 * wz * std::cos(wz * t), 0, r * w * std::cos(w * t), -r * w * std::sin(w * t);
+                      },
+                      10.0, 1000.0);
+}
+
+template <class Model, class Param>
+void panda_step(benchmark::State& state, const Model& model, Param param, bool eliminate) {
+  using IK = PredictiveIK<Model, Param, ActiveSetSolver<double>>;
+  typename IK::Settings s;
+  s.eliminate_slack = eliminate;
+  const Eigen::Index n = model.nv();
+  s.velocity_weight = Eigen::VectorXd::Constant(n, 1e-3);
+  s.acceleration_weight = Eigen::VectorXd::Constant(n, 1e-4);
+  IK ik(model, param, {panda_task(model)}, s);
+  const Eigen::VectorXd q0 = panda_start(model);
+  const Eigen::VectorXd zero = Eigen::VectorXd::Zero(n);
+  ik.reset(0.0, q0, zero, zero);
+  int k = 0, failures = 0;
+  for (auto _ : state) {
+    if (k == 2000) {
+      state.PauseTiming();
+      ik.reset(0.0, q0, zero, zero);
+      k = 0;
+      state.ResumeTiming();
+    }
+    auto r = ik.step();
+    failures += r.status == QpStatus::optimal ? 0 : 1;
+    benchmark::DoNotOptimize(r);
+    ++k;
+  }
+  state.counters["failures"] = failures;
+}
+
+const PandaChain& panda_chain() {
+  static const PandaChain c = make_panda_chain();
+  return c;
+}
+
+void BM_panda_chain_newmark(benchmark::State& s) { panda_step(s, panda_chain(), NewmarkBeta<>(0.005, 0.5, 11.0 / 12.0), false); }
+void BM_panda_chain_newmark_eliminated(benchmark::State& s) { panda_step(s, panda_chain(), NewmarkBeta<>(0.005, 0.5, 11.0 / 12.0), true); }
+void BM_panda_chain_bspline(benchmark::State& s) { panda_step(s, panda_chain(), CubicBSpline<5, 8>(0.005, 0.02), false); }
+void BM_panda_chain_bspline_eliminated(benchmark::State& s) { panda_step(s, panda_chain(), CubicBSpline<5, 8>(0.005, 0.02), true); }
+BENCHMARK(BM_panda_chain_newmark);
+BENCHMARK(BM_panda_chain_newmark_eliminated);
+BENCHMARK(BM_panda_chain_bspline);
+BENCHMARK(BM_panda_chain_bspline_eliminated);
+
+#ifdef PREDIK_BENCH_URDF
+const KinematicTree<double>& panda_tree() {
+  static const KinematicTree<double> t = load_urdf_file(std::string(PREDIK_SHARED_DIR) + "/robots/panda.urdf");
+  return t;
+}
+void BM_panda_urdf_newmark(benchmark::State& s) { panda_step(s, panda_tree(), NewmarkBeta<>(0.005, 0.5, 11.0 / 12.0), false); }
+void BM_panda_urdf_newmark_eliminated(benchmark::State& s) { panda_step(s, panda_tree(), NewmarkBeta<>(0.005, 0.5, 11.0 / 12.0), true); }
+void BM_panda_urdf_bspline(benchmark::State& s) { panda_step(s, panda_tree(), CubicBSpline<5, 8>(0.005, 0.02), false); }
+void BM_panda_urdf_bspline_eliminated(benchmark::State& s) { panda_step(s, panda_tree(), CubicBSpline<5, 8>(0.005, 0.02), true); }
+BENCHMARK(BM_panda_urdf_newmark);
+BENCHMARK(BM_panda_urdf_newmark_eliminated);
+BENCHMARK(BM_panda_urdf_bspline);
+BENCHMARK(BM_panda_urdf_bspline_eliminated);
+#endif
+
+}  // namespace
+
+BENCHMARK_MAIN();
