@@ -159,6 +159,7 @@ void run_retarget(const RetargetArgs& a) {
   const RetargetResult main_run = retarget(robot, targets, o);
   const RetargetMetrics main_metrics = compute_metrics(main_run, o.dt);
   write_joints_csv(a.out + "/joints.csv", main_run);
+  write_errors_csv(a.out + "/errors.csv", main_run);
   std::vector<VelocityPanel> panels;
   std::optional<RetargetMetrics> standard_metrics;
   if (a.compare && o.method != RetargetMethod::standard) {
@@ -188,6 +189,9 @@ void run_retarget(const RetargetArgs& a) {
      << metrics_header(main_metrics);
   if (standard_metrics) md << metrics_row("standard", *standard_metrics);
   md << metrics_row(to_string(o.method), main_metrics);
+  md << "\nPeak joint acceleration of " << to_string(o.method) << ": joint `"
+     << main_run.joint_names[main_metrics.acceleration_peak_joint] << "` at t = " << main_metrics.acceleration_peak_time
+     << " s.\n";
   md.close();
 
   if (a.plots) {
@@ -201,6 +205,8 @@ void run_retarget(const RetargetArgs& a) {
   }
   std::printf("%s", (metrics_header(main_metrics) + (standard_metrics ? metrics_row("standard", *standard_metrics) : "") +
                      metrics_row(to_string(o.method), main_metrics)).c_str());
+  std::printf("peak acceleration: %s at t = %g s\n", main_run.joint_names[main_metrics.acceleration_peak_joint].c_str(),
+              main_metrics.acceleration_peak_time);
   if (main_metrics.limit_violations() != 0)
     std::fprintf(stderr, "predik retarget: warning: %d limit violations\n", main_metrics.limit_violations());
 }
@@ -215,7 +221,7 @@ void add_retarget_commands(CLI::App& app) {
   demo->add_option("--out", args->out, "output CSV file")->required();
   demo->add_option("--frames", args->frames, "LEFT,RIGHT hand frame names")->capture_default_str();
   demo->add_option("--center", args->center,
-                   "X,Y,Z wheel center in the robot base frame, m (default 0.30,0,0.36: the shipped hrp4_upper)");
+                   "X,Y,Z wheel center in the robot base frame, m (default 0.36,0,0.36: the shipped hrp4_upper)");
   demo->add_option("--radius", args->options.radius, "wheel radius, m")->capture_default_str();
   demo->add_option("--amplitude", args->options.amplitude_deg, "turning amplitude, deg")->capture_default_str();
   demo->add_option("--cycles", args->options.cycles, "back-and-forth cycles over the duration")->capture_default_str();
@@ -236,7 +242,9 @@ void add_retarget_commands(CLI::App& app) {
   rt->add_option("--out", ra->out, "output directory")->capture_default_str();
   rt->add_option("--dt", ra->options.dt, "IK time step, s")->capture_default_str();
   rt->add_option("--gain", ra->options.gain, "K of the error dynamics, 1/s")->capture_default_str();
-  rt->add_option("--slack-weight", ra->options.slack_weight, "lambda")->capture_default_str();
+  rt->add_option("--slack-weight", ra->options.slack_weight, "lambda of the position rows")->capture_default_str();
+  rt->add_option("--orientation-length", ra->options.orientation_length,
+                 "L (m): orientation rows get lambda L^2")->capture_default_str();
   rt->add_option("--vel-weight", ra->options.velocity_weight, "Q_qdot = w I")->capture_default_str();
   rt->add_option("--acc-weight", ra->options.acceleration_weight, "Q_qddot = w I")->capture_default_str();
   rt->add_option("--posture-weight", ra->options.posture_weight, "Q_q = w I towards the initial posture")->capture_default_str();

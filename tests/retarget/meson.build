@@ -8,3 +8,9 @@ if urdfdom_dep.found()
     link_with: test_main, dependencies: [test_deps, predik_urdf_dep], cpp_args: test_args)
   test('retarget', test_retarget, suite: 'retarget', timeout: 600)
 endif
+
+if urdfdom_dep.found()
+  test_retarget_nomalloc = executable('test_retarget_nomalloc', 'test_retarget_nomalloc.cpp',
+    link_with: test_main, dependencies: [test_deps, predik_urdf_dep], cpp_args: test_args)
+  test('retarget_nomalloc', test_retarget_nomalloc, suite: 'retarget')
+endif

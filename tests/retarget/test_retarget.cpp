@@ -96,17 +96,24 @@ TEST_CASE("retarget: the noiseless valve demo is reachable on hrp4_upper with ev
   o.duration = 4.0;
   o.cycles = 1.0;
   const TargetMotion motion = valve_demo(o);
-  for (RetargetMethod method : {RetargetMethod::standard, RetargetMethod::newmark, RetargetMethod::bspline}) {
-    CAPTURE(to_string(method));
-    const RetargetMetrics m = run(robot, motion, method);
+  // The standard IK shows the targets are reachable (sub-millimetre); the
+  // predictive methods trade a bounded lag for smoothness (docs/retargeting.md).
+  struct Bound {
+    RetargetMethod method;
+    double rms, max;
+  };
+  for (const Bound b : {Bound{RetargetMethod::standard, 0.001, 0.003}, Bound{RetargetMethod::bspline, 0.003, 0.010},
+                        Bound{RetargetMethod::newmark, 0.008, 0.025}}) {
+    CAPTURE(to_string(b.method));
+    const RetargetMetrics m = run(robot, motion, b.method);
     CHECK(m.failed_steps == 0);
     CHECK(m.limit_violations() == 0);
     for (const auto& f : m.frames) {
       CAPTURE(f.name);
-      CHECK(f.position_rms < 0.005);
-      CHECK(f.position_max < 0.015);
+      CHECK(f.position_rms < b.rms);
+      CHECK(f.position_max < b.max);
       CHECK(f.rotation_rms < 0.03);
-      CHECK(f.rotation_max < 0.08);
+      CHECK(f.rotation_max < 0.1);
     }
   }
 }
@@ -123,7 +130,7 @@ TEST_CASE("retarget: on the noisy valve demo Newmark and B-splines are 5x smooth
   for (const RetargetMetrics* m : {&standard, &newmark, &bspline}) {
     CHECK(m->limit_violations() == 0);
     CHECK(m->failed_steps == 0);
-    for (const auto& f : m->frames) CHECK(f.position_rms < 0.02);  // still following the wheel
+    for (const auto& f : m->frames) CHECK(f.position_rms < 0.015);  // still following the wheel
   }
   CHECK(newmark.acceleration_rms * 5.0 <= standard.acceleration_rms);
   CHECK(bspline.acceleration_rms * 5.0 <= standard.acceleration_rms);
@@ -138,11 +145,11 @@ TEST_CASE("retarget: JVRC-1 (hands r_wrist / l_wrist) turns its own valve, smoot
   ValveDemoOptions clean = o;
   clean.noise_pos = 0.0;
   clean.noise_rot_deg = 0.0;
-  const RetargetMetrics reach = run(robot, valve_demo(clean), RetargetMethod::newmark);
+  const RetargetMetrics reach = run(robot, valve_demo(clean), RetargetMethod::standard);
   for (const auto& f : reach.frames) {
     CAPTURE(f.name);
-    CHECK(f.position_rms < 0.005);
-    CHECK(f.rotation_rms < 0.03);
+    CHECK(f.position_rms < 0.001);
+    CHECK(f.rotation_rms < 0.01);
   }
   const RetargetMetrics standard = run(robot, motion, RetargetMethod::standard);
   const RetargetMetrics newmark = run(robot, motion, RetargetMethod::newmark);

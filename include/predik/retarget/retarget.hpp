@@ -67,9 +67,13 @@ struct RetargetOptions {
   RetargetTasks tasks = RetargetTasks::pose;
   double dt = 0.005;                 ///< IK time step (s); the targets are resampled to it
   double gain = 10.0;                ///< K of the error dynamics (1/s)
-  double slack_weight = 1000.0;      ///< lambda
+  double slack_weight = 1000.0;      ///< lambda of the position rows
+  /// Orientation rows get lambda L^2 (L in m): an error of 1 rad costs as much
+  /// as one of L metres, so wrist and shoulder joints are filtered alike.
+  double orientation_length = 0.3;
+  bool eliminate_slack = true;       ///< substitute the slack into the cost (same minimizer, smaller QP)
   double velocity_weight = 1e-3;     ///< Q_qdot = w I
-  double acceleration_weight = 1e-3; ///< Q_qddot = w I (0 for the standard IK, which has no acceleration term)
+  double acceleration_weight = 1e-2; ///< Q_qddot = w I (0 for the standard IK, which has no acceleration term)
   double posture_weight = 0.0;       ///< Q_q = w I, towards the initial posture
   double beta = 0.5, gamma = 11.0 / 12.0;  ///< Newmark-beta
   double knot_spacing = 0.02;        ///< B-spline h (N_B = 5 bases, N = 8 predicted steps)
@@ -143,13 +147,16 @@ RetargetIK<Param> make_retarget_ik(const KinematicTree<double>& model, const Res
                                    const RetargetResult& limits, const Eigen::VectorXd& posture) {
   std::vector<Task<double>> tasks;
   for (std::size_t f = 0; f < target_frames.size(); ++f) {
-    Task<double> task(targets.frames[target_frames[f]],
-                      o.tasks == RetargetTasks::pose ? TaskKind::pose : TaskKind::position,
-                      ResampledReference{&targets, target_frames[f], hold}, o.gain, o.slack_weight);
-    tasks.push_back(std::move(task));
+    const ResampledReference ref{&targets, target_frames[f], hold};
+    const std::string& frame = targets.frames[target_frames[f]];
+    tasks.emplace_back(frame, TaskKind::position, ref, o.gain, o.slack_weight);
+    if (o.tasks == RetargetTasks::pose)
+      tasks.emplace_back(frame, TaskKind::orientation, ref, o.gain,
+                         o.slack_weight * o.orientation_length * o.orientation_length);
   }
   const Eigen::Index n = model.nv();
   typename RetargetIK<Param>::Settings s;
+  s.eliminate_slack = o.eliminate_slack;
   s.velocity_weight = Eigen::VectorXd::Constant(n, o.velocity_weight);
   s.acceleration_weight = Eigen::VectorXd::Constant(n, standard ? 0.0 : o.acceleration_weight);
   s.posture_weight = Eigen::VectorXd::Constant(n, o.posture_weight);
@@ -309,6 +316,8 @@ struct RetargetMetrics {
   double acceleration_rms = 0, acceleration_peak = 0;   ///< rad/s^2
   double jerk_rms = 0, jerk_peak = 0;                   ///< rad/s^3
   double velocity_peak = 0;                             ///< rad/s
+  std::size_t acceleration_peak_joint = 0;              ///< where acceleration_peak occurs
+  double acceleration_peak_time = 0;                    ///< s
   /// Samples (joint x instant) outside a position / velocity / acceleration
   /// limit by more than 1e-9 (relative); acceleration: the method's own qddot.
   int position_violations = 0, velocity_violations = 0, acceleration_violations = 0;
@@ -335,7 +344,10 @@ inline RetargetMetrics compute_metrics(const RetargetResult& r, double dt) {
   if (rows >= 2) {
     const Eigen::MatrixXd acc = (r.dq.bottomRows(rows - 1) - r.dq.topRows(rows - 1)) / dt;
     m.acceleration_rms = std::sqrt(acc.squaredNorm() / static_cast<double>(acc.size()));
-    m.acceleration_peak = acc.cwiseAbs().maxCoeff();
+    Eigen::Index pk = 0, pj = 0;
+    m.acceleration_peak = acc.cwiseAbs().maxCoeff(&pk, &pj);
+    m.acceleration_peak_joint = static_cast<std::size_t>(pj);
+    m.acceleration_peak_time = r.t[static_cast<std::size_t>(pk + 1)];
     if (rows >= 3) {
       const Eigen::MatrixXd jerk = (acc.bottomRows(rows - 2) - acc.topRows(rows - 2)) / dt;
       m.jerk_rms = std::sqrt(jerk.squaredNorm() / static_cast<double>(jerk.size()));
@@ -375,6 +387,23 @@ inline void write_joints_csv(const std::string& path, const RetargetResult& r) {
   for (Eigen::Index k = 0; k < r.q.rows(); ++k) {
     out << r.t[static_cast<std::size_t>(k)];
     for (Eigen::Index i = 0; i < r.q.cols(); ++i) out << ',' << r.q(k, i) << ',' << r.dq(k, i) << ',' << r.ddq(k, i);
+    out << '\n';
+  }
+  if (!out) throw std::runtime_error("error while writing '" + path + "'");
+}
+
+/// Writes `t`, then per task frame F.pos_err (m), F.rot_err (rad).
+inline void write_errors_csv(const std::string& path, const RetargetResult& r) {
+  std::ofstream out(path);
+  if (!out) throw std::runtime_error("cannot write '" + path + "'");
+  out << "t";
+  for (const auto& name : r.frames) out << ',' << name << ".pos_err," << name << ".rot_err";
+  out << '\n';
+  out.precision(8);
+  for (Eigen::Index k = 0; k < r.position_error.rows(); ++k) {
+    out << r.t[static_cast<std::size_t>(k)];
+    for (Eigen::Index f = 0; f < r.position_error.cols(); ++f)
+      out << ',' << r.position_error(k, f) << ',' << r.rotation_error(k, f);
     out << '\n';
   }
   if (!out) throw std::runtime_error("error while writing '" + path + "'");

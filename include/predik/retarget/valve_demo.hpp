@@ -39,10 +39,12 @@ struct ValveDemoOptions {
   std::string left_frame = "l_hand";
   std::string right_frame = "r_hand";
   /// Wheel center in the base frame (m). The default suits
-  /// data/robots/hrp4_upper.urdf (shoulders at about (-0.03, +-0.16, 0.48)).
-  Eigen::Vector3d center = Eigen::Vector3d(0.30, 0.0, 0.36);
+  /// data/robots/hrp4_upper.urdf (shoulders at about (-0.03, +-0.16, 0.48)):
+  /// hands 0.40-0.48 m from the shoulders (reach 0.575 m), every joint clear
+  /// of its limits in a noiseless run of the standard IK (docs/retargeting.md).
+  Eigen::Vector3d center = Eigen::Vector3d(0.36, 0.0, 0.36);
   double radius = 0.2;          ///< m
-  double amplitude_deg = 60.0;  ///< A
+  double amplitude_deg = 45.0;  ///< A
   double cycles = 3.0;          ///< n
   double duration = 12.0;       ///< D (s)
   double ramp = 1.0;            ///< s, ramp-in and ramp-out of the amplitude
