@@ -131,6 +131,17 @@ class ActiveSetSolver {
       fact_n_ = n;
       fact_rho_ = rho_;
       have_factor_ = true;
+      diag_ = true;
+      for (Eigen::Index i = 0; i < n && diag_; ++i)
+        for (Eigen::Index j = 0; j < i; ++j)
+          if (p.H(i, j) != Scalar(0)) { diag_ = false; break; }
+      Scalar lmin = std::numeric_limits<Scalar>::infinity(), lmax(0);
+      for (Eigen::Index i = 0; i < n; ++i) {
+        lmin = std::min(lmin, Scalar(L_(i, i)));
+        lmax = std::max(lmax, Scalar(L_(i, i)));
+      }
+      // refine only when H is ill-conditioned (cond(H) ~ (max L_ii / min L_ii)^2 as an estimate)
+      refinements_ = (rho_ > Scalar(0) || lmax > Scalar(1e3) * lmin) ? 2 : 0;
     }
     info_.factor_reused = reuse;
     info_.rho = double(rho_);
@@ -286,6 +297,34 @@ class ActiveSetSolver {
     return true;
   }
 
+  /// out = L^{-1} in (in and out may alias); entries before `from` of in are zero.
+  template <class In, class Out>
+  void lsolve(const In& in, Out& out, Eigen::Index from = 0) const {
+    const Eigen::Index n = n_;
+    if (diag_) {
+      for (Eigen::Index i = 0; i < from; ++i) out(i) = Scalar(0);
+      for (Eigen::Index i = from; i < n; ++i) out(i) = in(i) / L_(i, i);
+      return;
+    }
+    for (Eigen::Index i = 0; i < from; ++i) out(i) = Scalar(0);
+    for (Eigen::Index i = from; i < n; ++i)
+      out(i) = (in(i) - L_.row(i).segment(from, i - from).dot(out.segment(from, i - from))) / L_(i, i);
+  }
+  /// out = L^{-T} w; destroys w.
+  template <class Out>
+  void ltsolve(VecN& w, Out& out) const {
+    const Eigen::Index n = n_;
+    if (diag_) {
+      for (Eigen::Index i = 0; i < n; ++i) out(i) = w(i) / L_(i, i);
+      return;
+    }
+    for (Eigen::Index i = n - 1; i >= 0; --i) {
+      const Scalar xi = w(i) / L_(i, i);
+      out(i) = xi;
+      w.head(i) -= xi * L_.row(i).head(i).transpose();
+    }
+  }
+
   /// slack n_c^T x - b_c of constraint c on side (+1: lower, -1: upper)
   Scalar slack(const Problem& p, Eigen::Index c, int side) const {
     if (c < n_) {
@@ -296,36 +335,44 @@ class ActiveSetSolver {
     return side > 0 ? ax - p.lA(j) : p.uA(j) - ax;
   }
 
+  /// v = L^{-1} n_c and d = Q^T v (sparse for a bound: v starts at its index);
+  /// `dep` is set when n_c (in the L-metric) lies in the span of the working set.
+  void project(const Problem& p, Eigen::Index c, int side, bool& dep) {
+    const Eigen::Index n = n_, k = k_;
+    const Scalar sgn = side > 0 ? Scalar(1) : Scalar(-1);
+    if (c < n) {
+      if (diag_) {
+        d_.head(n).noalias() = (sgn / L_(c, c)) * Q_.row(c).head(n).transpose();
+      } else {
+        w_.head(n).setZero();
+        w_(c) = sgn;
+        lsolve(w_, v_, c);
+        d_.head(n).noalias() = Q_.block(c, 0, n - c, n).transpose() * v_.segment(c, n - c);
+      }
+    } else {
+      const auto a = p.A.row(c - n);
+      if (sgn > 0) lsolve(a, v_);
+      else {
+        w_.head(n) = -a.transpose();
+        lsolve(w_, v_);
+      }
+      d_.head(n).noalias() = Q_.topLeftCorner(n, n).transpose() * v_.head(n);
+    }
+    const Scalar d2 = d_.segment(k, n - k).squaredNorm();
+    const Scalar dall = d2 + d_.head(k).squaredNorm();
+    dep = !(d2 > Scalar(1e-20) * dall) || dall == Scalar(0);
+  }
+
   /// v = L^{-1} n_c, d = Q^T v; z = L^{-T} Q_2 d_2, r = R^{-1} d_1; returns |d_2|^2.
   /// `dep` is set when n_c (in the L-metric) lies in the span of the working set.
   Scalar step(const Problem& p, Eigen::Index c, int side, bool& dep) {
-    const Eigen::Index n = n_;
-    const Scalar sgn = side > 0 ? Scalar(1) : Scalar(-1);
-    Eigen::Index start = 0;
-    if (c < n) {
-      v_.head(n).setZero();
-      v_(c) = sgn / L_(c, c);
-      start = c + 1;
-      for (Eigen::Index i = start; i < n; ++i)
-        v_(i) = -L_.row(i).segment(c, i - c).dot(v_.segment(c, i - c)) / L_(i, i);
-    } else {
-      const auto a = p.A.row(c - n);
-      for (Eigen::Index i = 0; i < n; ++i)
-        v_(i) = (sgn * a(i) - L_.row(i).head(i).dot(v_.head(i))) / L_(i, i);
-    }
-    d_.head(n).noalias() = Q_.topLeftCorner(n, n).transpose() * v_.head(n);
-    const Eigen::Index k = k_;
+    project(p, c, side, dep);
+    const Eigen::Index n = n_, k = k_;
     const Scalar d2 = d_.segment(k, n - k).squaredNorm();
-    const Scalar dall = d_.head(n).squaredNorm();
-    dep = !(d2 > Scalar(1e-20) * dall) || dall == Scalar(0);
     // z = L^{-T} Q2 d2
     if (!dep) {
       w_.head(n).noalias() = Q_.block(0, k, n, n - k) * d_.segment(k, n - k);
-      for (Eigen::Index i = n - 1; i >= 0; --i) {
-        const Scalar zi = w_(i) / L_(i, i);
-        z_(i) = zi;
-        w_.head(i) -= zi * L_.row(i).head(i).transpose();
-      }
+      ltsolve(w_, z_);
     } else {
       z_.head(n).setZero();
     }
@@ -357,6 +404,14 @@ class ActiveSetSolver {
   void add(Eigen::Index c, int side, bool eq, Scalar u) {
     const Eigen::Index n = n_;
     const Eigen::Index k = k_;
+    // a single nonzero in d_2 (a bound while Q_2 holds unit vectors): a column swap is enough
+    Eigen::Index nz = 0, last = -1;
+    for (Eigen::Index i = k; i < n && nz < 2; ++i)
+      if (d_(i) != Scalar(0)) { ++nz; last = i; }
+    if (nz == 1 && last > k) {
+      Q_.col(k).head(n).swap(Q_.col(last).head(n));
+      std::swap(d_(k), d_(last));
+    }
     for (Eigen::Index i = n - 1; i > k; --i) {
       if (d_(i) == Scalar(0)) continue;
       Scalar cs, sn, h;
@@ -439,27 +494,6 @@ class ActiveSetSolver {
     return false;
   }
 
-  /// Forced addition (equalities, warm start): moves x onto the constraint along
-  /// the step of the working set; the multiplier may take any sign.
-  /// Returns false when the constraint is dependent on W (then W is unchanged).
-  bool force_add(const Problem& p, Eigen::Index c, int side, bool eq, bool& dep_inconsistent) {
-    bool dep;
-    dep_inconsistent = false;
-    const Scalar d2 = step(p, c, side, dep);
-    const Scalar s = slack(p, c, side);
-    if (dep) {
-      const Scalar b = c < n_ ? (side > 0 ? p.lb(c) : p.ub(c)) : (side > 0 ? p.lA(c - n_) : p.uA(c - n_));
-      using std::abs;
-      if (abs(s) > feas_tol(b)) dep_inconsistent = true;
-      return false;
-    }
-    const Scalar t = -s / d2;
-    x_.head(n_) += t * z_.head(n_);
-    u_.head(k_) -= t * r_.head(k_);
-    add(c, side, eq, t);
-    return true;
-  }
-
   Scalar feas_tol(Scalar b) const {
     using std::abs;
     const Scalar ab = abs(b);
@@ -496,17 +530,13 @@ class ActiveSetSolver {
   /// L^T xo = Q [w; -Q_2^T gh],  uo = R^{-1} (w + Q_1^T gh).  O(n^2).
   void eqp(const VecN& gl, const VecN& bw, VecN& xo, VecN& uo) {
     const Eigen::Index n = n_, k = k_;
-    for (Eigen::Index i = 0; i < n; ++i) v_(i) = (gl(i) - L_.row(i).head(i).dot(v_.head(i))) / L_(i, i);
+    lsolve(gl, v_);
     d_.head(n).noalias() = Q_.topLeftCorner(n, n).transpose() * v_.head(n);
     for (Eigen::Index i = 0; i < k; ++i) r_(i) = (bw(i) - R_.col(i).head(i).dot(r_.head(i))) / R_(i, i);
     z_.head(k) = r_.head(k);
     z_.segment(k, n - k) = -d_.segment(k, n - k);
     w_.head(n).noalias() = Q_.topLeftCorner(n, n) * z_.head(n);
-    for (Eigen::Index i = n - 1; i >= 0; --i) {
-      const Scalar xi = w_(i) / L_(i, i);
-      xo(i) = xi;
-      w_.head(i) -= xi * L_.row(i).head(i).transpose();
-    }
+    ltsolve(w_, xo);
     w_.head(k) = r_.head(k) + d_.head(k);
     for (Eigen::Index i = k - 1; i >= 0; --i) {
       const Scalar ui = w_(i) / R_(i, i);
@@ -552,50 +582,54 @@ class ActiveSetSolver {
     }
   }
 
-  /// A dependent equality looked inconsistent: is it, once x is recomputed from W?
-  bool consistent_after_recompute(const Problem& p, Eigen::Index c) {
-    using std::abs;
-    recompute(p, 2);
-    const Scalar b = c < n_ ? p.lb(c) : p.lA(c - n_);
-    return abs(slack(p, c, 1)) <= feas_tol(b);
-  }
-
   /// One strictly convex QP with linear term gk_ (Goldfarb-Idnani dual method).
   QpStatus dual_solve(const Problem& p, Result& res, bool warm, int& iters) {
     const Eigen::Index n = n_, m = m_;
     const Scalar inf = std::numeric_limits<Scalar>::infinity();
-    // unconstrained minimizer x = -(L L^T)^{-1} gk
-    for (Eigen::Index i = 0; i < n; ++i) x_(i) = (-gk_(i) - L_.row(i).head(i).dot(x_.head(i))) / L_(i, i);
-    for (Eigen::Index i = n - 1; i >= 0; --i) {
-      const Scalar xi = x_(i) / L_(i, i);
-      x_(i) = xi;
-      x_.head(i) -= xi * L_.row(i).head(i).transpose();
-    }
+    // Initial working set, put into the factors without moving x: fixed variables and
+    // (warm) bounds first (column swaps while Q_2 still holds unit vectors), then
+    // equality rows and (warm) rows. Dependent constraints are skipped.
     Q_.topLeftCorner(n, n).setIdentity();
     k_ = 0;
-    bool bad;
-    // equalities first (never dropped)
+    bool dep_eq = false;
+    auto push = [&](Eigen::Index c, int side, bool eq) {
+      if (k_ >= n) return false;
+      bool dep;
+      project(p, c, side, dep);
+      if (!dep) add(c, side, eq, Scalar(0));
+      return !dep;
+    };
+    auto warm_side = [&](Eigen::Index c) {
+      const ActiveSide as = c < n ? res.active_bounds(c) : res.active_rows(c - n);
+      if (as != ActiveSide::lower && as != ActiveSide::upper) return 0;
+      const int side = as == ActiveSide::lower ? 1 : -1;
+      const Scalar l = c < n ? p.lb(c) : p.lA(c - n), u = c < n ? p.ub(c) : p.uA(c - n);
+      if (l == u || !(std::abs(side > 0 ? l : u) < inf)) return 0;
+      return side;
+    };
     for (Eigen::Index i = 0; i < n; ++i)
-      if (p.lb(i) == p.ub(i)) {
-        force_add(p, i, 1, true, bad);
-        if (bad && !consistent_after_recompute(p, i)) return QpStatus::infeasible;
-      }
+      if (p.lb(i) == p.ub(i) && !push(i, 1, true)) dep_eq = true;
+    if (warm)
+      for (Eigen::Index i = 0; i < n; ++i)
+        if (const int side = warm_side(i)) push(i, side, false);
     for (Eigen::Index j = 0; j < m; ++j)
-      if (p.lA(j) == p.uA(j) && row_norm_(j) > Scalar(0)) {
-        force_add(p, n + j, 1, true, bad);
-        if (bad && !consistent_after_recompute(p, n + j)) return QpStatus::infeasible;
-      }
+      if (p.lA(j) == p.uA(j) && row_norm_(j) > Scalar(0) && !push(n + j, 1, true)) dep_eq = true;
+    if (warm)
+      for (Eigen::Index j = 0; j < m; ++j)
+        if (const int side = warm_side(n + j)) push(n + j, side, false);
+    // x, u: the minimizer over W (the unconstrained minimizer when W is empty)
+    recompute(p, k_ > 0 ? refinements_ : 0);
+    if (dep_eq) {
+      // skipped equalities must hold at x, or the equalities are inconsistent
+      for (Eigen::Index i = 0; i < n; ++i)
+        if (p.lb(i) == p.ub(i) && std::abs(x_(i) - p.lb(i)) > feas_tol(p.lb(i))) return QpStatus::infeasible;
+      for (Eigen::Index j = 0; j < m; ++j)
+        if (p.lA(j) == p.uA(j) && row_norm_(j) > Scalar(0) &&
+            std::abs(p.A.row(j).dot(x_.head(n)) - p.lA(j)) > feas_tol(p.lA(j)))
+          return QpStatus::infeasible;
+    }
     if (warm) {
-      // previous working set, then restore dual feasibility (u >= 0 on inequalities)
-      for (Eigen::Index c = 0; c < n + m && k_ < n; ++c) {
-        const ActiveSide as = c < n ? res.active_bounds(c) : res.active_rows(c - n);
-        if (as != ActiveSide::lower && as != ActiveSide::upper) continue;
-        const int side = as == ActiveSide::lower ? 1 : -1;
-        const Scalar b = c < n ? (side > 0 ? p.lb(c) : p.ub(c)) : (side > 0 ? p.lA(c - n) : p.uA(c - n));
-        if (!(std::abs(b) < inf)) continue;
-        if (c < n ? p.lb(c) == p.ub(c) : p.lA(c - n) == p.uA(c - n)) continue;
-        force_add(p, c, side, false, bad);
-      }
+      // dual feasibility: warm constraints with negative multipliers leave
       const QpStatus st = restore_dual(p, iters, Scalar(0));
       if (st != QpStatus::optimal) return st;
     }
@@ -626,7 +660,7 @@ class ActiveSetSolver {
       if (pc < 0 || is_active(pc)) {
         // done, or a constraint of W drifted off (rounding): recompute x, u from W and rescan
         if (fresh) return pc < 0 ? QpStatus::optimal : QpStatus::numerical_issue;
-        recompute(p, 2);
+        recompute(p, refinements_);
         const QpStatus st = restore_dual(p, iters, Scalar(1e-13));
         if (st != QpStatus::optimal) return st;
         fresh = true;
@@ -686,7 +720,7 @@ class ActiveSetSolver {
         drop(l);
       }
       if (retry) {
-        recompute(p, 2);
+        recompute(p, refinements_);
         const QpStatus st = restore_dual(p, iters, Scalar(1e-13));
         if (st != QpStatus::optimal) return st;
         fresh = true;
@@ -727,6 +761,8 @@ class ActiveSetSolver {
   Eigen::Index n_ = 0, m_ = 0, k_ = 0;
   Scalar rho_ = Scalar(0);
   bool have_factor_ = false;
+  bool diag_ = false;      // H (and so L) diagonal: triangular solves are O(n)
+  int refinements_ = 0;    // iterative-refinement steps in recompute()
   Eigen::Index fact_n_ = -1;
   Scalar fact_rho_ = Scalar(0);
   MatL L_;

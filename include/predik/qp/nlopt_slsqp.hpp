@@ -94,7 +94,31 @@ class NloptSlsqpSolver {
     }
     lA_ = p.lA.template cast<double>();
     uA_ = p.uA.template cast<double>();
+    if (!eq_.empty()) {
+      // SLSQP needs independent equalities (at most n): keep a maximal independent
+      // subset (column-pivoted QR); the final check still tests every row
+      Eigen::MatrixXd Aeq_t(n, Eigen::Index(eq_.size()));
+      for (std::size_t k = 0; k < eq_.size(); ++k) Aeq_t.col(Eigen::Index(k)) = A_.row(eq_[k]).transpose();
+      Eigen::ColPivHouseholderQR<Eigen::MatrixXd> qr(Aeq_t);
+      qr.setThreshold(1e-10);
+      const Eigen::Index rank = qr.rank();
+      std::vector<Eigen::Index> keep;
+      for (Eigen::Index k = 0; k < rank; ++k) keep.push_back(eq_[std::size_t(qr.colsPermutation().indices()(k))]);
+      std::sort(keep.begin(), keep.end());
+      eq_ = keep;
+    }
 
+    try {
+      return run(p, res);
+    } catch (const std::exception&) {   // NLopt refused the problem (e.g. out of memory)
+      res.status = QpStatus::numerical_issue;
+      return res.status;
+    }
+  }
+
+ private:
+  QpStatus run(const Problem& p, Result& res) {
+    const Eigen::Index n = p.num_variables();
     nlopt::opt opt(nlopt::LD_SLSQP, unsigned(n));
     std::vector<double> lb(static_cast<std::size_t>(n)), ub(static_cast<std::size_t>(n)), x(static_cast<std::size_t>(n));
     const bool warm = settings_.warm_start && res.x.size() == n && res.x.allFinite();
@@ -136,7 +160,6 @@ class NloptSlsqpSolver {
     return res.status;
   }
 
- private:
   bool valid(const Problem& p) const {
     const Eigen::Index n = p.H.rows(), m = p.A.rows();
     if (p.H.cols() != n || p.g.size() != n || p.lb.size() != n || p.ub.size() != n) return false;
