@@ -88,6 +88,23 @@ TEST_CASE("retarget: a target frame the robot lacks is named in the error") {
   CHECK(parse_retarget_method("bspline") == RetargetMethod::bspline);
 }
 
+TEST_CASE("retarget: a valve out of reach shows as tracking error, within limits, and the run goes on") {
+  const KinematicTree<double> robot = load_urdf_file(hrp4_path);
+  ValveDemoOptions o;
+  o.noise_pos = 0.0;
+  o.noise_rot_deg = 0.0;
+  o.duration = 2.0;
+  o.cycles = 0.5;
+  o.center = Eigen::Vector3d(1.2, 0.0, 0.36);  // 1.2 m ahead: the arms reach 0.575 m
+  for (RetargetMethod method : {RetargetMethod::standard, RetargetMethod::newmark, RetargetMethod::bspline}) {
+    CAPTURE(to_string(method));
+    const RetargetMetrics m = run(robot, valve_demo(o), method);
+    CHECK(m.failed_steps == 0);
+    CHECK(m.limit_violations() == 0);
+    for (const auto& f : m.frames) CHECK(f.position_rms > 0.3);
+  }
+}
+
 TEST_CASE("retarget: the noiseless valve demo is reachable on hrp4_upper with every method") {
   const KinematicTree<double> robot = load_urdf_file(hrp4_path);
   ValveDemoOptions o;
