@@ -1,7 +1,8 @@
 # tests of the kinematics layer (add executables with link_with: test_main, dependencies: test_deps, cpp_args: test_args)
 kinematics_tests = {
   'kinematics_spatial_cmtm': ['test_spatial_cmtm.cpp'],
-  'kinematics_jacobians': ['test_jacobians.cpp'],
+  'kinematics_jacobians_chain': ['test_jacobians_chain.cpp'],
+  'kinematics_jacobians_tree': ['test_jacobians_tree.cpp'],
   'kinematics_tree': ['test_tree.cpp'],
   'kinematics_no_malloc': ['test_no_malloc.cpp'],
   'kinematics_odr': ['test_odr_a.cpp', 'test_odr_b.cpp'],

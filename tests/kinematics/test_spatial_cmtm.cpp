@@ -89,8 +89,8 @@ void check_group_properties(Rng& rng) {
     CHECK((((Ta * Tb) * Td).dense() - (Ta * (Tb * Td)).dense()).cwiseAbs().maxCoeff() <= 1e-11);
     // inverse: T(A) T(A)^{-1} = I, and T(A)^{-1} = T(A^{-1}) with body velocity -(A v)
     using Dense = typename C::Dense;
-    CHECK(((Ta * Ta.inverse()).dense() - Dense::Identity()).cwiseAbs().maxCoeff() <= 1e-11);
-    CHECK(((Ta.inverse() * Ta).dense() - Dense::Identity()).cwiseAbs().maxCoeff() <= 1e-11);
+    CHECK(((Ta * Ta.inverse()).dense() - Dense::Identity(C::size, C::size)).cwiseAbs().maxCoeff() <= 1e-11);
+    CHECK(((Ta.inverse() * Ta).dense() - Dense::Identity(C::size, C::size)).cwiseAbs().maxCoeff() <= 1e-11);
     CHECK((Ta.inverse().dense() - Ta.dense().inverse()).cwiseAbs().maxCoeff() <= 1e-9);
     typename C::BodyVelocities vinv;
     for (int m = 0; m < Order; ++m) {   // w^{(m)} = -(A v)^{(m)} = -sum binom(m,k) A^{(k)} v^{(m-k)}
@@ -103,7 +103,7 @@ void check_group_properties(Rng& rng) {
     const Dense d = Ta.dense();
     for (int r = 0; r <= Order; ++r)
       for (int c = 0; c <= Order; ++c) {
-        const Mat6 blk = d.template block<6, 6>(6 * r, 6 * c);
+        const Mat6 blk = d.block(6 * r, 6 * c, 6, 6);
         CHECK((blk - (r >= c ? Ta.block(r - c) : Mat6::Zero())).cwiseAbs().maxCoeff() == 0.0);
       }
   }
@@ -210,16 +210,16 @@ TEST_CASE("CMTM order 2 matches Eq. 30 and Eq. 34 literally") {
     const auto v = random_velocities<2>(rng);
     const Cmtm<double, 2> T(A, v);
     const Mat6 a = A.matrix6(), X = cross6(v[0]), Xd = cross6(v[1]);
-    Eigen::Matrix<double, 18, 18> eq30 = Eigen::Matrix<double, 18, 18>::Zero();
-    for (int i = 0; i < 3; ++i) eq30.block<6, 6>(6 * i, 6 * i) = a;
-    eq30.block<6, 6>(6, 0) = eq30.block<6, 6>(12, 6) = a * X;
-    eq30.block<6, 6>(12, 0) = 0.5 * a * (Xd + X * X);
+    Eigen::MatrixXd eq30 = Eigen::MatrixXd::Zero(18, 18);
+    for (int i = 0; i < 3; ++i) eq30.block(6 * i, 6 * i, 6, 6) = a;
+    eq30.block(6, 0, 6, 6) = eq30.block(12, 6, 6, 6) = a * X;
+    eq30.block(12, 0, 6, 6) = 0.5 * a * (Xd + X * X);
     CHECK((T.dense() - eq30).cwiseAbs().maxCoeff() <= 1e-13);
     const Mat6 ai = a.inverse();
-    Eigen::Matrix<double, 18, 18> eq34 = Eigen::Matrix<double, 18, 18>::Zero();
-    for (int i = 0; i < 3; ++i) eq34.block<6, 6>(6 * i, 6 * i) = ai;
-    eq34.block<6, 6>(6, 0) = eq34.block<6, 6>(12, 6) = -X * ai;
-    eq34.block<6, 6>(12, 0) = -0.5 * (Xd - X * X) * ai;
+    Eigen::MatrixXd eq34 = Eigen::MatrixXd::Zero(18, 18);
+    for (int i = 0; i < 3; ++i) eq34.block(6 * i, 6 * i, 6, 6) = ai;
+    eq34.block(6, 0, 6, 6) = eq34.block(12, 6, 6, 6) = -X * ai;
+    eq34.block(12, 0, 6, 6) = -0.5 * (Xd - X * X) * ai;
     CAPTURE(trial);
     CHECK((T.inverse().dense() - eq34).cwiseAbs().maxCoeff() <= 1e-11);
   }

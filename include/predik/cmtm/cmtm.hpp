@@ -31,7 +31,7 @@ class Cmtm {
   static constexpr int size = 6 * (Order + 1);
   using Matrix6 = Eigen::Matrix<Scalar, 6, 6>;
   using Vector6 = Eigen::Matrix<Scalar, 6, 1>;
-  using Dense = Eigen::Matrix<Scalar, size, size>;
+  using Dense = Eigen::Matrix<Scalar, Eigen::Dynamic, Eigen::Dynamic>;   ///< size x size
   /// body velocity and its derivatives: v[k] = v^{(k)}, k = 0..Order-1 (local frame)
   using BodyVelocities = std::array<Vector6, static_cast<std::size_t>(Order > 0 ? Order : 1)>;
 
@@ -104,7 +104,7 @@ class Cmtm {
 
   /// The 6(Order+1) x 6(Order+1) matrix.
   Dense dense() const {
-    Dense m = Dense::Zero();
+    Dense m = Dense::Zero(size, size);
     for (int r = 0; r <= Order; ++r)
       for (int c = 0; c <= r; ++c) m.template block<6, 6>(6 * r, 6 * c) = blocks_[r - c];
     return m;
