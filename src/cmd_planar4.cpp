@@ -113,30 +113,31 @@ void plot_comparison(const std::string& dir, const std::vector<Method>& methods)
     << "set output '" << dir << "/comparison.png'\n"
     << "set datafile separator ','\nset grid\nset key top left box opaque\nset xlabel 'time t (s)'\n"
     << "set multiplot layout 1,3 title 'planar 4-DoF arm: all methods' font 'Sans,12'\n"
-    << "set title 'tracking error norm |e|'\nset ylabel '|e| (m)'\nset logscale y\nplot ";
+    << "set title 'tracking error norm |e|'\nset ylabel '|e| (m)'\nset logscale y\nset format y '10^{%L}'\nplot ";
   for (std::size_t k = 0; k < methods.size(); ++k)
     f << (k ? ", " : "") << "'" << dir << "/" << method_name(methods[k]) << ".csv' every ::1 using 1:(sqrt($2**2+$3**2)+1e-9) with lines lw 1.5 title '" << method_name(methods[k]) << "'";
   f << "\nset title 'velocity of joint 2'\nset ylabel 'dq2 (rad/s)'\nunset logscale y\nplot ";
   for (std::size_t k = 0; k < methods.size(); ++k)
     f << (k ? ", " : "") << "'" << dir << "/" << method_name(methods[k]) << ".csv' every ::1 using 1:9 with lines lw 1.5 title '" << method_name(methods[k]) << "'";
-  f << "\nset title 'largest joint acceleration max_i |ddq_i|'\nset ylabel 'rad/s^2'\nset logscale y\nplot ";
+  f << "\nmax2(a,b) = (a > b ? a : b)\namax(a,b,c,d) = max2(max2(abs(a),abs(b)),max2(abs(c),abs(d)))\n"
+    << "set title 'largest joint acceleration max_i |ddq_i|'\nset ylabel 'max_i |ddq_i| (rad/s^2)'\nset logscale y\nplot ";
   for (std::size_t k = 0; k < methods.size(); ++k)
-    f << (k ? ", " : "") << "'" << dir << "/" << method_name(methods[k]) << ".csv' every ::1 using 1:((abs($12)>abs($13)?abs($12):abs($13))>(abs($14)>abs($15)?abs($14):abs($15))?(abs($12)>abs($13)?abs($12):abs($13)):(abs($14)>abs($15)?abs($14):abs($15)))+1e-6) with lines lw 1.5 title '" << method_name(methods[k]) << "'";
+    f << (k ? ", " : "") << "'" << dir << "/" << method_name(methods[k]) << ".csv' every ::1 using 1:(amax($12,$13,$14,$15)+1e-6) with lines lw 1.5 title '" << method_name(methods[k]) << "'";
   f << "\nunset multiplot\n";
   f.close();
   run_gnuplot(script);
 }
 
 std::string metrics_header() {
-  return "| method | max \\|e\\| for t >= 2 s (m) | max \\|e\\| (m) | TV of qdot (rad/s) | sign changes of dqdot | RMS qddot (rad/s^2) | peak \\|qddot\\| (rad/s^2) | max \\|qdot\\| (rad/s) | median step (us) | status |\n"
-         "|---|---|---|---|---|---|---|---|---|---|\n";
+  return "| method | max \\|e\\| for t >= 2 s (m) | max \\|e\\| for 2 s <= t <= 3.9 s (m) | max \\|e\\| (m) | TV of qdot (rad/s) | sign changes of dqdot | RMS qddot (rad/s^2) | peak \\|qddot\\| (rad/s^2) | max \\|qdot\\| (rad/s) | median step (us) | status |\n"
+         "|---|---|---|---|---|---|---|---|---|---|---|\n";
 }
 
 std::string metrics_row(const std::string& label, const Run& r, const Metrics& m) {
   std::string status(to_string(r.status));
   if (r.failed_step >= 0) status += fmt::format(" at step {}", r.failed_step);
-  return fmt::format("| {} | {:.4g} | {:.4g} | {:.4g} | {} | {:.4g} | {:.4g} | {:.6f} | {:.1f} | {} |\n", label,
-                     m.max_error_after_2s, m.max_error, m.velocity_tv, m.velocity_sign_changes, m.acc_rms, m.acc_peak,
+  return fmt::format("| {} | {:.4g} | {:.4g} | {:.4g} | {:.4g} | {} | {:.4g} | {:.4g} | {:.6f} | {:.1f} | {} |\n", label,
+                     m.max_error_after_2s, m.max_error_mid, m.max_error, m.velocity_tv, m.velocity_sign_changes, m.acc_rms, m.acc_peak,
                      m.max_velocity, m.median_step_us, status);
 }
 
@@ -184,8 +185,8 @@ void run_study(const Args& a) {
   const double Ws[] = {1e-5, 1e-4, 1e-3};
   {
     auto csv = open_out(dir + "/study.csv");
-    csv << "method,K,w_acc,max_err_after_2s,velocity_tv,acc_rms,acc_peak,max_velocity,status\n";
-    std::string md = "| method | K | Q_qddot | max \\|e\\| t>=2 s (m) | TV qdot | RMS qddot | peak \\|qddot\\| | max \\|qdot\\| | status |\n|---|---|---|---|---|---|---|---|---|\n";
+    csv << "method,K,w_acc,max_err_after_2s,max_err_2_to_3.9s,velocity_tv,acc_rms,acc_peak,max_velocity,status\n";
+    std::string md = "| method | K | Q_qddot | max \\|e\\| t>=2 s (m) | max \\|e\\| 2-3.9 s (m) | TV qdot | RMS qddot | peak \\|qddot\\| | max \\|qdot\\| | status |\n|---|---|---|---|---|---|---|---|---|---|\n";
     for (Method m : all_methods)
       for (double K : Ks)
         for (double w : Ws) {
@@ -197,18 +198,23 @@ void run_study(const Args& a) {
           const Metrics mt = metrics(r);
           std::string status(to_string(r.status));
           if (r.failed_step >= 0) status += fmt::format(" at step {}", r.failed_step);
-          csv << fmt::format("{},{:g},{:g},{:.6g},{:.6g},{:.6g},{:.6g},{:.9f},{}\n", method_name(m), K, w,
-                             mt.max_error_after_2s, mt.velocity_tv, mt.acc_rms, mt.acc_peak, mt.max_velocity, status);
-          md += fmt::format("| {} | {:g} | {} | {:.4g} | {:.4g} | {:.4g} | {:.4g} | {:.6f} | {} |\n", method_name(m), K,
-                            m == Method::standard ? std::string("-") : fmt::format("{:g}", w), mt.max_error_after_2s,
+          {
+            std::ofstream dat(fmt::format("{}/study_{}_{:g}.dat", dir, method_name(m), w), K == Ks[0] ? std::ios::trunc : std::ios::app);
+            dat << fmt::format("{:g} {:.6g} {:.6g} {:.6g} {:.6g} {:.6g}\n", K, mt.max_error_after_2s, mt.velocity_tv, mt.acc_rms,
+                               mt.acc_peak, mt.max_error_mid);
+          }
+          csv << fmt::format("{},{:g},{:g},{:.6g},{:.6g},{:.6g},{:.6g},{:.6g},{:.9f},{}\n", method_name(m), K, w,
+                             mt.max_error_after_2s, mt.max_error_mid, mt.velocity_tv, mt.acc_rms, mt.acc_peak, mt.max_velocity, status);
+          md += fmt::format("| {} | {:g} | {} | {:.4g} | {:.4g} | {:.4g} | {:.4g} | {:.4g} | {:.6f} | {} |\n", method_name(m), K,
+                            m == Method::standard ? std::string("-") : fmt::format("{:g}", w), mt.max_error_after_2s, mt.max_error_mid,
                             mt.velocity_tv, mt.acc_rms, mt.acc_peak, mt.max_velocity, status);
         }
     auto f = open_out(dir + "/study.md");
     f << md;
     const std::string script = dir + "/study.gp";
     auto g = open_out(script);
-    g << "set terminal pngcairo size 1400,500 font 'Sans,10'\nset output '" << dir << "/study.png'\n"
-      << "set datafile separator ','\nset grid\nset logscale xy\nset key outside right\nset xlabel 'gain K (1/s)'\n"
+    g << "set terminal pngcairo size 1500,520 font 'Sans,10'\nset output '" << dir << "/study.png'\n"
+      << "set datafile separator whitespace\nset grid\nset logscale xy\nset format y '10^{%L}'\nset key outside right\nset xlabel 'gain K (1/s)'\n"
       << "set multiplot layout 1,2 title 'parameter study: K x Q_qddot (planar arm)' font 'Sans,12'\n"
       << "set title 'max tracking error for t >= 2 s'\nset ylabel 'max |e| (m)'\nplot ";
     auto series = [&](int col) {
@@ -218,13 +224,13 @@ void run_study(const Args& a) {
         for (double w : Ws) {
           if (m == Method::standard && w != Ws[0]) continue;
           const std::string label = m == Method::standard ? std::string("standard") : fmt::format("{} Q_qddot={:g}", method_name(m), w);
-          s += fmt::format("{}'{}/study.csv' using ((strcol(1) eq '{}' && abs($3-{:g})<{:g}) ? $2 : NaN):{} with linespoints title '{}'",
-                           first ? "" : ", ", dir, method_name(m), w, w * 1e-3, col, label);
+          const std::string file = fmt::format("{}/study_{}_{:g}.dat", dir, method_name(m), w);
+          s += fmt::format("{}'{}' using 1:{} with linespoints lw 1.5 title '{}'", first ? "" : ", ", file, col, label);
           first = false;
         }
       return s;
     };
-    g << series(4) << "\nset title 'total variation of joint velocities'\nset ylabel 'TV qdot (rad/s)'\nplot " << series(5)
+    g << series(2) << "\nset title 'total variation of joint velocities'\nset ylabel 'TV qdot (rad/s)'\nplot " << series(3)
       << "\nunset multiplot\n";
     g.close();
     run_gnuplot(script);
@@ -245,50 +251,68 @@ void run_study(const Args& a) {
     auto f = open_out(dir + "/ablation.md");
     f << md;
   }
-  // 3. Future Jacobian accuracy |J_hat(tau) - J(q(t + tau))| along the Newmark trajectory.
+  // 3. Future Jacobian accuracy |J_hat(tau) - J(q(t + tau))| along the planar trajectories.
   {
     Options o = a.o;
-    const Run r = run(Method::newmark, o);
     const Chain chain = make_chain(o.velocity_limit);
     Chain::Data d0(chain), d1(chain);
     const auto tip = chain.frame_index("tip");
     auto csv = open_out(dir + "/jacobian_accuracy.csv");
-    csv << "tau,frozen,first,second\n";
-    // Reference instants: every 0.2 s; prediction times tau = j dt, j = 1..80 (up to 0.4 s), along the run.
-    for (int j = 1; j <= 80; ++j) {
-      double err[3] = {0, 0, 0};
-      int count = 0;
-      for (std::size_t k0 = 0; k0 + std::size_t(j) < r.rows.size(); k0 += 40) {
-        const Row& a0 = r.rows[k0];
-        const Row& a1 = r.rows[k0 + std::size_t(j)];
-        const double tau = a1.t - a0.t;
-        forward_kinematics(chain, d0, a0.q, a0.dq, a0.ddq);
-        std::array<Chain::Jacobian, 3> J0;
-        frame_jacobians<2>(chain, d0, tip, J0);
-        forward_kinematics(chain, d1, a1.q);
-        std::array<Chain::Jacobian, 1> J1;
-        frame_jacobians<0>(chain, d1, tip, J1);
-        const JacobianPrediction ps[] = {JacobianPrediction::frozen, JacobianPrediction::first_order, JacobianPrediction::second_order};
-        for (int p = 0; p < 3; ++p) {
-          Chain::Jacobian Jh;
-          predict_jacobian(ps[p], tau, J0[0], J0[1], J0[2], Jh);
-          err[p] = std::max(err[p], (Jh - J1[0]).norm());
+    csv << "tau,run,frozen_median,first_median,second_median,frozen_max,first_max,second_max\n";
+    const JacobianPrediction ps[] = {JacobianPrediction::frozen, JacobianPrediction::first_order, JacobianPrediction::second_order};
+    for (Method m : {Method::newmark, Method::bspline}) {
+      const Run r = run(m, o);
+      // Start instants every 0.05 s along the 4 s run; prediction times tau = j dt up to 0.4 s.
+      for (int j = 1; j <= 80; ++j) {
+        std::vector<double> err[3];
+        for (std::size_t k0 = 0; k0 + std::size_t(j) < r.rows.size(); k0 += 10) {
+          const Row& a0 = r.rows[k0];
+          const Row& a1 = r.rows[k0 + std::size_t(j)];
+          forward_kinematics(chain, d0, a0.q, a0.dq, a0.ddq);
+          std::array<Chain::Jacobian, 3> J0;
+          frame_jacobians<2>(chain, d0, tip, J0);
+          forward_kinematics(chain, d1, a1.q);
+          std::array<Chain::Jacobian, 1> J1;
+          frame_jacobians<0>(chain, d1, tip, J1);
+          for (int p = 0; p < 3; ++p) {
+            Chain::Jacobian Jh;
+            predict_jacobian(ps[p], a1.t - a0.t, J0[0], J0[1], J0[2], Jh);
+            err[p].push_back((Jh - J1[0]).norm());
+          }
         }
-        ++count;
+        if (err[0].empty()) continue;
+        double med[3], mx[3];
+        for (int p = 0; p < 3; ++p) {
+          auto v = err[p];
+          std::nth_element(v.begin(), v.begin() + std::ptrdiff_t(v.size() / 2), v.end());
+          med[p] = v[v.size() / 2];
+          mx[p] = *std::max_element(v.begin(), v.end());
+        }
+        csv << fmt::format("{:.4f},{},{:.6e},{:.6e},{:.6e},{:.6e},{:.6e},{:.6e}\n", j * o.dt, method_name(m), med[0], med[1],
+                           med[2], mx[0], mx[1], mx[2]);
       }
-      if (count) csv << fmt::format("{:.4f},{:.6e},{:.6e},{:.6e}\n", j * o.dt, err[0], err[1], err[2]);
     }
     csv.close();
     const std::string script = dir + "/jacobian_accuracy.gp";
     auto g = open_out(script);
-    g << "set terminal pngcairo size 800,550 font 'Sans,10'\nset output '" << dir << "/jacobian_accuracy.png'\n"
-      << "set datafile separator ','\nset grid\nset logscale xy\nset key top left box opaque\n"
-      << "set title 'future Jacobian error along the Newmark planar trajectory (max over start times)'\n"
-      << "set xlabel 'prediction time tau (s)'\nset ylabel '|J_hat(tau) - J(q(t+tau))|_F'\n"
-      << "plot '" << dir << "/jacobian_accuracy.csv' every ::1 using 1:2 with linespoints title 'frozen', "
-      << "'' every ::1 using 1:3 with linespoints title 'first order', '' every ::1 using 1:4 with linespoints title 'second order (Eq. 7)', "
-      << "'' every ::1 using 1:(0.5*$1) with lines dt 2 title 'slope 1', '' every ::1 using 1:(0.5*$1**2) with lines dt 2 title 'slope 2', "
-      << "'' every ::1 using 1:(0.5*$1**3) with lines dt 2 title 'slope 3'\n";
+    const std::string f = dir + "/jacobian_accuracy.csv";
+    g << "set terminal pngcairo size 1400,520 font 'Sans,10'\nset output '" << dir << "/jacobian_accuracy.png'\n"
+      << "set datafile separator ','\nset grid\nset logscale xy\nset key bottom right box opaque\n"
+      << "set xlabel 'prediction time tau (s)'\nset ylabel '|Jhat(tau) - J(q(t+tau))|_F (Frobenius)' noenhanced\nset format y '10^{%L}'\n"
+      << "set multiplot layout 1,2 title 'future Jacobian (Eq. 7) against the Jacobian actually reached, planar arm, start times every 0.05 s' font 'Sans,12'\n";
+    for (const char* runname : {"newmark", "bspline"}) {
+      g << "set title 'along the " << runname << " run: median (solid) and max (dashed) over start times'\nplot ";
+      const char* names[3] = {"frozen", "first order", "second order"};
+      for (int p = 0; p < 3; ++p) {
+        g << (p ? ", " : "") << "'" << f << "' using 1:(strcol(2) eq '" << runname << "' ? $" << 3 + p << " : NaN) with linespoints lc " << p + 1
+          << " pt 7 ps 0.5 title '" << names[p] << " (median)', '' using 1:(strcol(2) eq '" << runname << "' ? $" << 6 + p
+          << " : NaN) with lines dt 2 lc " << p + 1 << " title '" << names[p] << " (max)'";
+      }
+      g << ", '' using 1:(strcol(2) eq '" << runname << "' ? 2*$1 : NaN) with lines lc 'gray' dt 3 title 'slope 1', '' using 1:(strcol(2) eq '"
+        << runname << "' ? 2*$1**2 : NaN) with lines lc 'gray' dt 4 title 'slope 2', '' using 1:(strcol(2) eq '" << runname
+        << "' ? 2*$1**3 : NaN) with lines lc 'gray' dt 5 title 'slope 3'\n";
+    }
+    g << "unset multiplot\n";
     g.close();
     run_gnuplot(script);
   }

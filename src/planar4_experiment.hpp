@@ -121,6 +121,7 @@ struct Run {
 
 struct Metrics {
   double max_error_after_2s = 0;   ///< max |e| over rows with t >= 2 s
+  double max_error_mid = 0;        ///< max |e| over rows with 2 s <= t <= 3.9 s (before the reference stops at T = 4 s)
   double max_error = 0;            ///< max |e| over all rows
   double velocity_tv = 0;          ///< sum_k sum_i |qdot_{k+1,i} - qdot_{k,i}| (qdot_0 = 0)
   double acc_rms = 0;              ///< sqrt(mean over rows and joints of qddot^2)
@@ -221,6 +222,7 @@ inline Metrics metrics(const Run& run) {
     const double en = r.e.norm();
     m.max_error = std::max(m.max_error, en);
     if (r.t >= 2.0 - 1e-12) m.max_error_after_2s = std::max(m.max_error_after_2s, en);
+    if (r.t >= 2.0 - 1e-12 && r.t <= 3.9 + 1e-12) m.max_error_mid = std::max(m.max_error_mid, en);
     const Vec4 diff = r.dq - prev;
     m.velocity_tv += diff.cwiseAbs().sum();
     for (int i = 0; i < 4; ++i)
