@@ -528,3 +528,11 @@ TEST_CASE("corrupted copies of panda.urdf either load or throw UrdfError, never 
   CHECK(loaded + rejected == 300);
   CHECK(rejected > 100);   // the edits do break most copies
 }
+
+TEST_CASE("defects only urdfdom detects are reported in urdfdom's words, not printed") {
+  // a <robot> without a name passes the pre-validation; urdfdom rejects it and
+  // its console_bridge message ends up in the exception
+  const std::string m = error_of(R"(<robot><link name="a"/></robot>)");
+  check_names(m, {"urdfdom rejected", "name"});
+  CHECK(m.find("(it gives no reason)") == std::string::npos);
+}

@@ -21,8 +21,9 @@
 /// `predik::UrdfError` with "source:line: joint 'name': what, value": missing
 /// file, malformed XML, unknown or unsupported joint type, a link with two
 /// parents, a cycle, several roots, a missing link, a zero axis, non-finite or
-/// malformed numbers, a mimic of an unknown joint. urdfdom's console output is
-/// silenced while it parses.
+/// malformed numbers, a mimic of an unknown joint. Defects outside what the
+/// validator checks (e.g. a bad <inertial>) are reported with urdfdom's own
+/// words, captured from console_bridge instead of printed.
 
 #include <algorithm>
 #include <charconv>
@@ -55,18 +56,37 @@ struct UrdfError : std::runtime_error {
 
 namespace detail {
 
-/// Restores console_bridge's log level on scope exit.
-class ConsoleBridgeSilencer {
+/// While alive, routes console_bridge's output (urdfdom's diagnostics) into
+/// `errors` instead of the console; restores the previous handler and level.
+/// console_bridge's state is global: do not parse URDFs from several threads.
+class ConsoleBridgeCapture : public console_bridge::OutputHandler {
  public:
-  ConsoleBridgeSilencer() : saved_(console_bridge::getLogLevel()) {
-    console_bridge::setLogLevel(console_bridge::CONSOLE_BRIDGE_LOG_NONE);
+  ConsoleBridgeCapture() : saved_handler_(console_bridge::getOutputHandler()), saved_level_(console_bridge::getLogLevel()) {
+    console_bridge::useOutputHandler(this);
+    console_bridge::setLogLevel(console_bridge::CONSOLE_BRIDGE_LOG_ERROR);
   }
-  ~ConsoleBridgeSilencer() { console_bridge::setLogLevel(saved_); }
-  ConsoleBridgeSilencer(const ConsoleBridgeSilencer&) = delete;
-  ConsoleBridgeSilencer& operator=(const ConsoleBridgeSilencer&) = delete;
+  ~ConsoleBridgeCapture() override {
+    console_bridge::useOutputHandler(saved_handler_);
+    console_bridge::setLogLevel(saved_level_);
+  }
+  ConsoleBridgeCapture(const ConsoleBridgeCapture&) = delete;
+  ConsoleBridgeCapture& operator=(const ConsoleBridgeCapture&) = delete;
+
+  void log(const std::string& text, console_bridge::LogLevel level, const char*, int) override {
+    if (level >= console_bridge::CONSOLE_BRIDGE_LOG_ERROR && errors.size() < 4) errors.push_back(text);
+  }
+  /// The captured errors joined by "; ".
+  std::string joined() const {
+    std::string out;
+    for (const auto& e : errors) out += (out.empty() ? "" : "; ") + e;
+    return out;
+  }
+
+  std::vector<std::string> errors;
 
  private:
-  console_bridge::LogLevel saved_;
+  console_bridge::OutputHandler* saved_handler_;
+  console_bridge::LogLevel saved_level_;
 };
 
 /// What the validator learned about one <joint>, in document order.
@@ -284,15 +304,19 @@ inline KinematicTree<double> load_urdf_string(const std::string& xml, const std:
   check.run();
 
   urdf::ModelInterfaceSharedPtr model;
+  std::string urdfdom_says;
   {
-    detail::ConsoleBridgeSilencer quiet;
+    detail::ConsoleBridgeCapture capture;
     try {
       model = urdf::parseURDF(xml);
     } catch (const std::exception& e) {
-      throw UrdfError(source_name + ": urdfdom rejected the description: " + e.what());
+      capture.errors.push_back(e.what());
     }
+    urdfdom_says = capture.joined();
   }
-  if (!model) throw UrdfError(source_name + ": urdfdom rejected the description (it gives no reason)");
+  if (!model)
+    throw UrdfError(source_name + ": urdfdom rejected the description: " +
+                    (urdfdom_says.empty() ? std::string("(it gives no reason)") : urdfdom_says));
 
   KinematicTree<double> tree;
   std::map<std::string, std::size_t> link_index;
