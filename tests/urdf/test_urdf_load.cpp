@@ -536,3 +536,11 @@ TEST_CASE("defects only urdfdom detects are reported in urdfdom's words, not pri
   check_names(m, {"urdfdom rejected", "name"});
   CHECK(m.find("(it gives no reason)") == std::string::npos);
 }
+
+namespace predik_test {
+std::size_t links_from_second_tu(const std::string& xml);
+}
+
+TEST_CASE("urdf.hpp in two translation units (ODR)") {
+  CHECK(predik_test::links_from_second_tu(join(good_lines())) == 4);
+}
