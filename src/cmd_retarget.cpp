@@ -17,7 +17,7 @@
 #include "predik/multibody/urdf.hpp"
 #include "predik/retarget/plots.hpp"
 #include "predik/retarget/resample.hpp"
-#include "predik/retarget/retarget.hpp"
+#include "predik/retarget/driver.hpp"
 #include "predik/retarget/target_csv.hpp"
 #include "predik/retarget/valve_demo.hpp"
 

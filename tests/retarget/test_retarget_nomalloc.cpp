@@ -9,7 +9,7 @@
 
 #include "predik/multibody/urdf.hpp"
 #include "predik/retarget/resample.hpp"
-#include "predik/retarget/retarget.hpp"
+#include "predik/retarget/driver.hpp"
 #include "predik/retarget/valve_demo.hpp"
 
 using namespace predik;

@@ -12,6 +12,8 @@
 
 using namespace predik;
 
+std::string retarget_second_tu_roundtrip(const predik::TargetMotion& m);  // odr_second_tu.cpp
+
 namespace {
 
 // Parses `text`; returns the exception message, or "" if none was thrown.
@@ -357,4 +359,13 @@ TEST_CASE("valve demo: the noise has the requested standard deviation") {
     CHECK(std::abs(sp / N) < 4 * sigma_p / std::sqrt(N));
     CHECK(std::abs(sr / N) < 4 * sigma_r / std::sqrt(N));
   }
+}
+
+TEST_CASE("retarget headers: a second translation unit links and agrees") {
+  ValveDemoOptions o;
+  o.duration = 0.05;
+  const TargetMotion m = valve_demo(o);
+  std::ostringstream here;
+  write_target_csv(here, m);
+  CHECK(retarget_second_tu_roundtrip(m) == here.str() + "bspline");
 }

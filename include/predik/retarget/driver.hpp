@@ -1,0 +1,412 @@
+#pragma once
+/// \file
+/// Offline motion retargeting (paper Sec. IV-C): each frame of a target motion
+/// drives the robot link of the same name through a position or pose task of
+/// the predictive IK (`PredictiveIK` over a `KinematicTree<double>`), under the
+/// robot's joint position and velocity limits (and acceleration limits, if
+/// given), with the standard IK (Euler), Newmark-beta or cubic B-splines.
+///
+/// Initial posture: the middle of each joint's position range (0 for a joint
+/// without limits), then a pre-roll: the standard IK tracks the first target,
+/// held still, for `pre_roll` seconds and the result (with zero velocity and
+/// acceleration) is the state at the first target time. The pre-roll is not
+/// part of the output; every method starts from the same state.
+///
+/// A target out of reach shows up as tracking error (the task slack absorbs
+/// it); a step whose QP is not solved to optimality leaves the joints where
+/// they are, at rest, and is counted (`failed_steps`), and the run goes on.
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <limits>
+#include <optional>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "predik/ik/predictive_ik.hpp"
+#include "predik/multibody/kinematic_tree.hpp"
+#include "predik/qp/active_set.hpp"
+#include "predik/retarget/resample.hpp"
+#include "predik/trajectory/trajectory.hpp"
+
+namespace predik {
+
+enum class RetargetMethod { standard, newmark, bspline };
+enum class RetargetTasks { position, pose };
+
+inline const char* to_string(RetargetMethod m) {
+  switch (m) {
+    case RetargetMethod::standard: return "standard";
+    case RetargetMethod::newmark: return "newmark";
+    case RetargetMethod::bspline: return "bspline";
+  }
+  return "?";
+}
+
+/// "standard", "newmark" or "bspline"; throws std::invalid_argument naming the value.
+inline RetargetMethod parse_retarget_method(const std::string& s) {
+  for (RetargetMethod m : {RetargetMethod::standard, RetargetMethod::newmark, RetargetMethod::bspline})
+    if (s == to_string(m)) return m;
+  throw std::invalid_argument("unknown method '" + s + "' (expected standard, newmark or bspline)");
+}
+
+inline RetargetTasks parse_retarget_tasks(const std::string& s) {
+  if (s == "position") return RetargetTasks::position;
+  if (s == "pose") return RetargetTasks::pose;
+  throw std::invalid_argument("unknown task kind '" + s + "' (expected position or pose)");
+}
+
+struct RetargetOptions {
+  RetargetMethod method = RetargetMethod::newmark;
+  RetargetTasks tasks = RetargetTasks::pose;
+  double dt = 0.005;                 ///< IK time step (s); the targets are resampled to it
+  double gain = 10.0;                ///< K of the error dynamics (1/s)
+  double slack_weight = 1000.0;      ///< lambda of the position rows
+  /// Orientation rows get lambda L^2 (L in m): an error of 1 rad costs as much
+  /// as one of L metres, so wrist and shoulder joints are filtered alike.
+  double orientation_length = 0.3;
+  bool eliminate_slack = true;       ///< substitute the slack into the cost (same minimizer, smaller QP)
+  double velocity_weight = 1e-3;     ///< Q_qdot = w I
+  double acceleration_weight = 1e-2; ///< Q_qddot = w I (0 for the standard IK, which has no acceleration term)
+  double posture_weight = 0.0;       ///< Q_q = w I, towards the initial posture
+  double beta = 0.5, gamma = 11.0 / 12.0;  ///< Newmark-beta
+  double knot_spacing = 0.02;        ///< B-spline h (N_B = 5 bases, N = 8 predicted steps)
+  /// Acceleration limit for every joint (rad/s^2) when the model has none; inf: none.
+  double acceleration_limit = std::numeric_limits<double>::infinity();
+  double pre_roll = 3.0;             ///< s
+  bool progress = false;             ///< percentage on stderr
+};
+
+/// The joint trajectory of one run: row k is the state at t[k] (row 0: initial state).
+struct RetargetResult {
+  RetargetMethod method = RetargetMethod::newmark;
+  std::vector<std::string> joint_names;
+  std::vector<std::string> frames;       ///< task frames, in target order
+  std::vector<double> t;
+  Eigen::MatrixXd q, dq, ddq;            ///< (steps + 1) x nv
+  Eigen::MatrixXd position_error;        ///< (steps + 1) x frames, |p_target - p| (m)
+  Eigen::MatrixXd rotation_error;        ///< (steps + 1) x frames, angle of R_target R^T (rad)
+  std::vector<double> step_seconds;      ///< wall time of each IK step
+  int failed_steps = 0;
+  std::optional<QpStatus> first_failure;
+  Eigen::VectorXd lower, upper, velocity_limit, acceleration_limit;  ///< limits used
+  std::string initial_posture;           ///< how the initial posture was chosen
+};
+
+namespace detail {
+
+/// A task reference read from the resampled motion: the sample nearest t
+/// (t is on the grid up to rounding); before the first / after the last
+/// sample the pose is held with zero velocity. Does not allocate.
+struct ResampledReference {
+  const ResampledMotion* motion = nullptr;
+  std::size_t frame = 0;
+  bool hold = false;   ///< always the first sample, at rest (pre-roll)
+
+  void operator()(const double& t, TaskReference<double>& out) const {
+    const auto& m = *motion;
+    const double x = (t - m.t.front()) / m.dt;
+    const double last = static_cast<double>(m.t.size() - 1);
+    std::size_t k = 0;
+    bool at_rest = hold;
+    if (!hold) {
+      if (x < -0.5) at_rest = true;
+      else if (x > last + 0.5) k = m.t.size() - 1, at_rest = true;
+      else k = static_cast<std::size_t>(std::clamp(std::round(x), 0.0, last));
+    }
+    const TargetSample& s = m.samples[k][frame];
+    out.pose.R = s.q.toRotationMatrix();
+    out.pose.p = s.p;
+    if (at_rest) {
+      out.velocity.setZero();
+    } else {
+      out.velocity.head<3>() = s.omega;
+      out.velocity.tail<3>() = s.v;
+    }
+  }
+};
+
+inline double rotation_angle(const Eigen::Matrix3d& a, const Eigen::Matrix3d& b) {
+  const double c = std::clamp(((a * b.transpose()).trace() - 1.0) / 2.0, -1.0, 1.0);
+  return std::acos(c);
+}
+
+template <class Param>
+using RetargetIK = PredictiveIK<KinematicTree<double>, Param, ActiveSetSolver<double>>;
+
+template <class Param>
+RetargetIK<Param> make_retarget_ik(const KinematicTree<double>& model, const ResampledMotion& targets,
+                                   const std::vector<std::size_t>& target_frames, Param param,
+                                   const RetargetOptions& o, bool standard, bool hold,
+                                   const RetargetResult& limits, const Eigen::VectorXd& posture) {
+  std::vector<Task<double>> tasks;
+  for (std::size_t f = 0; f < target_frames.size(); ++f) {
+    const ResampledReference ref{&targets, target_frames[f], hold};
+    const std::string& frame = targets.frames[target_frames[f]];
+    tasks.emplace_back(frame, TaskKind::position, ref, o.gain, o.slack_weight);
+    if (o.tasks == RetargetTasks::pose)
+      tasks.emplace_back(frame, TaskKind::orientation, ref, o.gain,
+                         o.slack_weight * o.orientation_length * o.orientation_length);
+  }
+  const Eigen::Index n = model.nv();
+  typename RetargetIK<Param>::Settings s;
+  s.eliminate_slack = o.eliminate_slack;
+  s.velocity_weight = Eigen::VectorXd::Constant(n, o.velocity_weight);
+  s.acceleration_weight = Eigen::VectorXd::Constant(n, standard ? 0.0 : o.acceleration_weight);
+  s.posture_weight = Eigen::VectorXd::Constant(n, o.posture_weight);
+  s.posture = posture;
+  s.position_lower = limits.lower;
+  s.position_upper = limits.upper;
+  s.velocity_limit = limits.velocity_limit;
+  s.acceleration_limit = limits.acceleration_limit;
+  return RetargetIK<Param>(model, std::move(param), std::move(tasks), s);
+}
+
+inline void record_state(const KinematicTree<double>& model, KinematicTreeData<double>& data,
+                         const ResampledMotion& targets, const std::vector<std::size_t>& target_frames,
+                         const std::vector<std::size_t>& link_frames, RetargetResult& r, std::size_t row,
+                         std::size_t sample, const Eigen::VectorXd& q, const Eigen::VectorXd& dq,
+                         const Eigen::VectorXd& ddq) {
+  r.q.row(static_cast<Eigen::Index>(row)) = q.transpose();
+  r.dq.row(static_cast<Eigen::Index>(row)) = dq.transpose();
+  r.ddq.row(static_cast<Eigen::Index>(row)) = ddq.transpose();
+  forward_kinematics(model, data, q);
+  for (std::size_t f = 0; f < target_frames.size(); ++f) {
+    const Transform<double>& X = frame_placement(model, data, link_frames[f]);
+    const TargetSample& s = targets.samples[sample][target_frames[f]];
+    r.position_error(static_cast<Eigen::Index>(row), static_cast<Eigen::Index>(f)) = (s.p - X.p).norm();
+    r.rotation_error(static_cast<Eigen::Index>(row), static_cast<Eigen::Index>(f)) =
+        rotation_angle(s.q.toRotationMatrix(), X.R);
+  }
+}
+
+/// Runs the main loop of one method from `q0` (at rest) over all samples.
+template <class Param>
+void run_method(const KinematicTree<double>& model, const ResampledMotion& targets,
+                const std::vector<std::size_t>& target_frames, const std::vector<std::size_t>& link_frames,
+                Param param, const RetargetOptions& o, const Eigen::VectorXd& q0, RetargetResult& r) {
+  const bool standard = o.method == RetargetMethod::standard;
+  auto ik = make_retarget_ik(model, targets, target_frames, std::move(param), o, standard, false, r, q0);
+  const Eigen::Index n = model.nv();
+  const Eigen::VectorXd zero = Eigen::VectorXd::Zero(n);
+  ik.reset(targets.t.front(), q0, zero, zero);
+  KinematicTreeData<double> data(model);
+  const std::size_t steps = targets.t.size() - 1;
+  record_state(model, data, targets, target_frames, link_frames, r, 0, 0, q0, zero, zero);
+  int last_percent = -1;
+  for (std::size_t k = 0; k < steps; ++k) {
+    const auto t0 = std::chrono::steady_clock::now();
+    const auto res = ik.step();
+    const auto t1 = std::chrono::steady_clock::now();
+    r.step_seconds.push_back(std::chrono::duration<double>(t1 - t0).count());
+    if (!res.advanced) {
+      ++r.failed_steps;
+      if (!r.first_failure) r.first_failure = res.status;
+      const Eigen::VectorXd q = ik.state().q;
+      ik.reset(targets.t[k + 1], q, zero, zero);
+    }
+    const auto& st = ik.state();
+    record_state(model, data, targets, target_frames, link_frames, r, k + 1, k + 1, st.q, st.dq, st.ddq);
+    if (o.progress) {
+      const int percent = static_cast<int>(100.0 * static_cast<double>(k + 1) / static_cast<double>(steps));
+      if (percent / 5 != last_percent / 5 || k + 1 == steps) {
+        std::fprintf(stderr, "\rpredik retarget: %-8s %3d%%", to_string(o.method), percent);
+        if (k + 1 == steps) std::fprintf(stderr, "\n");
+        std::fflush(stderr);
+        last_percent = percent;
+      }
+    }
+  }
+}
+
+}  // namespace detail
+
+/// Retargets `targets` (resampled at o.dt) onto `model`. Throws
+/// std::invalid_argument naming a target frame the robot does not have, or a
+/// time step that differs from o.dt.
+inline RetargetResult retarget(const KinematicTree<double>& model, const ResampledMotion& targets,
+                               const RetargetOptions& o) {
+  if (targets.t.size() < 2) throw std::invalid_argument("retarget: fewer than 2 target samples");
+  if (std::abs(targets.dt - o.dt) > 1e-12 * o.dt)
+    throw std::invalid_argument("retarget: targets resampled at " + std::to_string(targets.dt) +
+                                " s, the IK steps " + std::to_string(o.dt) + " s");
+  RetargetResult r;
+  r.method = o.method;
+  r.joint_names = model.joint_names();
+  std::vector<std::size_t> target_frames, link_frames;
+  for (std::size_t f = 0; f < targets.frames.size(); ++f) {
+    const std::string& name = targets.frames[f];
+    bool found = false;
+    for (const auto& link : model.links()) found = found || link.name == name;
+    if (!found)
+      throw std::invalid_argument("target frame '" + name + "' is not a link of the robot (the CSV's column group '" +
+                                  name + ".*' must name a link)");
+    target_frames.push_back(f);
+    link_frames.push_back(model.frame_index(name));
+    r.frames.push_back(name);
+  }
+  const Eigen::Index n = model.nv();
+  r.lower = model.position_lower();
+  r.upper = model.position_upper();
+  r.velocity_limit = model.velocity_limit();
+  r.acceleration_limit = model.acceleration_limit();
+  for (Eigen::Index i = 0; i < n; ++i)
+    if (!std::isfinite(r.acceleration_limit[i])) r.acceleration_limit[i] = o.acceleration_limit;
+
+  // Initial posture: middle of the limits (0 where a side is unlimited), clamped.
+  Eigen::VectorXd q0 = Eigen::VectorXd::Zero(n);
+  for (Eigen::Index i = 0; i < n; ++i) {
+    if (std::isfinite(r.lower[i]) && std::isfinite(r.upper[i])) q0[i] = 0.5 * (r.lower[i] + r.upper[i]);
+    q0[i] = std::clamp(q0[i], r.lower[i], r.upper[i]);
+  }
+  r.initial_posture = "middle of the joint position limits (0 where unlimited), then a " +
+                      std::to_string(o.pre_roll) + " s pre-roll of the standard IK onto the first target";
+
+  const Eigen::VectorXd zero = Eigen::VectorXd::Zero(n);
+  if (o.pre_roll > 0) {
+    RetargetOptions pre = o;
+    auto ik = detail::make_retarget_ik(model, targets, target_frames, Euler<>(o.dt), pre, true, true, r, q0);
+    ik.reset(targets.t.front(), q0, zero, zero);
+    const auto steps = static_cast<std::size_t>(std::ceil(o.pre_roll / o.dt));
+    for (std::size_t k = 0; k < steps; ++k) {
+      if (!ik.step().advanced) break;
+    }
+    q0 = ik.state().q;
+  }
+
+  const std::size_t rows = targets.t.size();
+  r.t = targets.t;
+  r.q.resize(static_cast<Eigen::Index>(rows), n);
+  r.dq.resize(static_cast<Eigen::Index>(rows), n);
+  r.ddq.resize(static_cast<Eigen::Index>(rows), n);
+  r.position_error.resize(static_cast<Eigen::Index>(rows), static_cast<Eigen::Index>(target_frames.size()));
+  r.rotation_error.resizeLike(r.position_error);
+  r.step_seconds.reserve(rows);
+  switch (o.method) {
+    case RetargetMethod::standard:
+      detail::run_method(model, targets, target_frames, link_frames, Euler<>(o.dt), o, q0, r);
+      break;
+    case RetargetMethod::newmark:
+      detail::run_method(model, targets, target_frames, link_frames, NewmarkBeta<>(o.dt, o.beta, o.gamma), o, q0, r);
+      break;
+    case RetargetMethod::bspline:
+      detail::run_method(model, targets, target_frames, link_frames, CubicBSpline<5, 8>(o.dt, o.knot_spacing), o, q0,
+                         r);
+      break;
+  }
+  return r;
+}
+
+/// Figures of merit of a run (see docs/retargeting.md).
+struct RetargetMetrics {
+  struct Frame {
+    std::string name;
+    double position_rms = 0, position_max = 0;   ///< m
+    double rotation_rms = 0, rotation_max = 0;   ///< rad
+  };
+  std::vector<Frame> frames;
+  /// Joint acceleration and jerk by finite differences of the joint velocities
+  /// (the same yardstick for every method): a_k = (dq_k - dq_{k-1}) / dt.
+  double acceleration_rms = 0, acceleration_peak = 0;   ///< rad/s^2
+  double jerk_rms = 0, jerk_peak = 0;                   ///< rad/s^3
+  double velocity_peak = 0;                             ///< rad/s
+  std::size_t acceleration_peak_joint = 0;              ///< where acceleration_peak occurs
+  double acceleration_peak_time = 0;                    ///< s
+  /// Samples (joint x instant) outside a position / velocity / acceleration
+  /// limit by more than 1e-9 (relative); acceleration: the method's own qddot.
+  int position_violations = 0, velocity_violations = 0, acceleration_violations = 0;
+  int failed_steps = 0;
+  double step_mean_us = 0, step_median_us = 0, step_max_us = 0;
+
+  int limit_violations() const { return position_violations + velocity_violations + acceleration_violations; }
+};
+
+inline RetargetMetrics compute_metrics(const RetargetResult& r, double dt) {
+  RetargetMetrics m;
+  const Eigen::Index rows = r.q.rows(), n = r.q.cols();
+  for (std::size_t f = 0; f < r.frames.size(); ++f) {
+    RetargetMetrics::Frame fr;
+    fr.name = r.frames[f];
+    const auto pe = r.position_error.col(static_cast<Eigen::Index>(f)).tail(rows - 1);
+    const auto re = r.rotation_error.col(static_cast<Eigen::Index>(f)).tail(rows - 1);
+    fr.position_rms = std::sqrt(pe.squaredNorm() / static_cast<double>(pe.size()));
+    fr.position_max = pe.maxCoeff();
+    fr.rotation_rms = std::sqrt(re.squaredNorm() / static_cast<double>(re.size()));
+    fr.rotation_max = re.maxCoeff();
+    m.frames.push_back(fr);
+  }
+  if (rows >= 2) {
+    const Eigen::MatrixXd acc = (r.dq.bottomRows(rows - 1) - r.dq.topRows(rows - 1)) / dt;
+    m.acceleration_rms = std::sqrt(acc.squaredNorm() / static_cast<double>(acc.size()));
+    Eigen::Index pk = 0, pj = 0;
+    m.acceleration_peak = acc.cwiseAbs().maxCoeff(&pk, &pj);
+    m.acceleration_peak_joint = static_cast<std::size_t>(pj);
+    m.acceleration_peak_time = r.t[static_cast<std::size_t>(pk + 1)];
+    if (rows >= 3) {
+      const Eigen::MatrixXd jerk = (acc.bottomRows(rows - 2) - acc.topRows(rows - 2)) / dt;
+      m.jerk_rms = std::sqrt(jerk.squaredNorm() / static_cast<double>(jerk.size()));
+      m.jerk_peak = jerk.cwiseAbs().maxCoeff();
+    }
+  }
+  m.velocity_peak = r.dq.cwiseAbs().maxCoeff();
+  const auto tol = [](double limit) { return 1e-9 * std::max(1.0, std::abs(limit)); };
+  for (Eigen::Index k = 0; k < rows; ++k)
+    for (Eigen::Index i = 0; i < n; ++i) {
+      if (r.q(k, i) < r.lower[i] - tol(r.lower[i]) || r.q(k, i) > r.upper[i] + tol(r.upper[i])) ++m.position_violations;
+      if (std::abs(r.dq(k, i)) > r.velocity_limit[i] + tol(r.velocity_limit[i])) ++m.velocity_violations;
+      if (std::abs(r.ddq(k, i)) > r.acceleration_limit[i] + tol(r.acceleration_limit[i])) ++m.acceleration_violations;
+      if (!std::isfinite(r.q(k, i)) || !std::isfinite(r.dq(k, i))) ++m.position_violations;
+    }
+  m.failed_steps = r.failed_steps;
+  if (!r.step_seconds.empty()) {
+    std::vector<double> s = r.step_seconds;
+    std::sort(s.begin(), s.end());
+    double sum = 0;
+    for (double x : s) sum += x;
+    m.step_mean_us = 1e6 * sum / static_cast<double>(s.size());
+    m.step_median_us = 1e6 * s[s.size() / 2];
+    m.step_max_us = 1e6 * s.back();
+  }
+  return m;
+}
+
+/// Writes `t`, then per joint NAME.q, NAME.dq, NAME.ddq.
+inline void write_joints_csv(const std::string& path, const RetargetResult& r) {
+  std::ofstream out(path);
+  if (!out) throw std::runtime_error("cannot write '" + path + "'");
+  out << "t";
+  for (const auto& name : r.joint_names) out << ',' << name << ".q," << name << ".dq," << name << ".ddq";
+  out << '\n';
+  out.precision(10);
+  for (Eigen::Index k = 0; k < r.q.rows(); ++k) {
+    out << r.t[static_cast<std::size_t>(k)];
+    for (Eigen::Index i = 0; i < r.q.cols(); ++i) out << ',' << r.q(k, i) << ',' << r.dq(k, i) << ',' << r.ddq(k, i);
+    out << '\n';
+  }
+  if (!out) throw std::runtime_error("error while writing '" + path + "'");
+}
+
+/// Writes `t`, then per task frame F.pos_err (m), F.rot_err (rad).
+inline void write_errors_csv(const std::string& path, const RetargetResult& r) {
+  std::ofstream out(path);
+  if (!out) throw std::runtime_error("cannot write '" + path + "'");
+  out << "t";
+  for (const auto& name : r.frames) out << ',' << name << ".pos_err," << name << ".rot_err";
+  out << '\n';
+  out.precision(8);
+  for (Eigen::Index k = 0; k < r.position_error.rows(); ++k) {
+    out << r.t[static_cast<std::size_t>(k)];
+    for (Eigen::Index f = 0; f < r.position_error.cols(); ++f)
+      out << ',' << r.position_error(k, f) << ',' << r.rotation_error(k, f);
+    out << '\n';
+  }
+  if (!out) throw std::runtime_error("error while writing '" + path + "'");
+}
+
+}  // namespace predik
