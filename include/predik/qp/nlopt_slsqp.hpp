@@ -12,9 +12,10 @@
 /// status is ours, never NLopt's: after the run the point is checked for
 /// feasibility, and for optimality with multipliers estimated by least squares
 /// on the near-active constraints (stationarity, signs). Only a point passing
-/// both checks is `optimal`; an infeasible final point is reported `infeasible`
-/// (SLSQP found no feasible point: not a certificate), a feasible non-KKT one
-/// `max_iterations` (evaluation limit hit) or `numerical_issue`.
+/// both checks is `optimal`. SLSQP cannot certify infeasibility, so any other
+/// final point (infeasible, or feasible but not KKT) is `max_iterations` when the
+/// evaluation limit was hit and `numerical_issue` otherwise; nlopt_result()
+/// gives NLopt's own code.
 ///
 /// Only code that links NLopt (meson dependency `predik-nlopt`, which defines
 /// PREDIK_HAS_NLOPT=1) may include this header.
@@ -202,7 +203,9 @@ class NloptSlsqpSolver {
     };
     for (Eigen::Index i = 0; i < n; ++i) test(x(i), double(p.lb(i)), double(p.ub(i)), i);
     for (Eigen::Index j = 0; j < m; ++j) test(ax(j), lA_(j), uA_(j), n + j);
-    if (viol > check_.feasibility) return QpStatus::infeasible;
+    // SLSQP cannot certify infeasibility: an infeasible final point is a failure
+    if (viol > check_.feasibility)
+      return last_ == nlopt::MAXEVAL_REACHED ? QpStatus::max_iterations : QpStatus::numerical_issue;
     // multipliers: least squares on  H x + g + N y = 0  over the near-active set
     const Eigen::VectorXd grad = H_ * x + g_;
     Eigen::MatrixXd Nm(n, Eigen::Index(act.size()));
