@@ -30,7 +30,8 @@ struct RevoluteAxis {
   /// world axis z = M e_Axis
   template <class S>
   Vector3<S> world_axis(const Matrix3<S>& M) const { return M.col(Axis); }
-  /// M * Rot(e_Axis, q) from (cos q, sin q), in structured form (12 products).
+  /// out = M * Rot(e_Axis, q) from (cos q, sin q), in structured form (12
+  /// products); out must not alias M.
   template <class S>
   void rotate(const Matrix3<S>& M, const S& c, const S& s, Matrix3<S>& out) const {
     constexpr int i = (Axis + 1) % 3, j = (Axis + 2) % 3;
@@ -70,12 +71,23 @@ struct Revolute {
   void rotate(const Matrix3<S>& M, const S& c, const S& s, Matrix3<S>& out) const {
     detail_rotate(M, Vector3<S>(axis.cast<S>()), c, s, out);
   }
-  /// M * (I + s [a] + (1 - c) [a]^2)
+  /// out = M * Rot(a, q), Rot = c I + s [a] + (1 - c) a a^T (Rodrigues); out must not alias M.
   template <class S>
   static void detail_rotate(const Matrix3<S>& M, const Vector3<S>& a, const S& c, const S& s, Matrix3<S>& out) {
-    const Matrix3<S> K = skew(a);
-    const Matrix3<S> MK = M * K;
-    out = M + s * MK + (S(1) - c) * (MK * K);
+    const S t = S(1) - c;
+    Matrix3<S> rot;
+    rot(0, 0) = c + t * a[0] * a[0];
+    rot(1, 1) = c + t * a[1] * a[1];
+    rot(2, 2) = c + t * a[2] * a[2];
+    const S xy = t * a[0] * a[1], xz = t * a[0] * a[2], yz = t * a[1] * a[2];
+    const S sx = s * a[0], sy = s * a[1], sz = s * a[2];
+    rot(0, 1) = xy - sz;
+    rot(1, 0) = xy + sz;
+    rot(0, 2) = xz + sy;
+    rot(2, 0) = xz - sy;
+    rot(1, 2) = yz - sx;
+    rot(2, 1) = yz + sx;
+    out.noalias() = M * rot;
   }
 };
 

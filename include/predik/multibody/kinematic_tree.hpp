@@ -197,6 +197,9 @@ class KinematicTree {
     parent_link_of_.assign(links_.size(), -1);
     for (std::size_t l = 1; l < links_.size(); ++l)
       parent_link_of_[l] = static_cast<int>(joints_[static_cast<std::size_t>(links_[l].parent_joint)].parent_link);
+    identity_rotation_.assign(joints_.size(), 0);
+    for (std::size_t i = 0; i < joints_.size(); ++i)
+      identity_rotation_[i] = detail::is_identity_rotation(joints_[i].placement.R) ? 1 : 0;
     depth_max_ = 0;
     for (std::size_t l = 0; l < links_.size(); ++l) {
       std::size_t d = 0;
@@ -215,6 +218,8 @@ class KinematicTree {
   int driving_coordinate(std::size_t joint) const { return coord_of_joint_[joint]; }
   /// Parent link of link l, -1 for the root.
   int parent_link(std::size_t link) const { return parent_link_of_[link]; }
+  /// joints()[j].placement.R is exactly the identity (used to skip a product).
+  bool identity_rotation(std::size_t joint) const { return identity_rotation_[joint] != 0; }
   /// Largest number of joints between the root and a link.
   std::size_t max_depth() const { return depth_max_; }
 
@@ -285,6 +290,7 @@ class KinematicTree {
   std::vector<std::size_t> topo_;
   std::vector<int> coord_of_joint_;
   std::vector<int> parent_link_of_;
+  std::vector<char> identity_rotation_;
   std::size_t depth_max_ = 0;
   Eigen::Index nv_ = 0;
   bool finalized_ = false;
@@ -331,13 +337,13 @@ inline void tree_fk(const KinematicTree<Scalar>& model, KinematicTreeData<Scalar
     FrameState<Scalar>& child = data.link[jt.child_link];
     switch (jt.type) {
       case JointType::revolute:
-        joint_step<K>(RuntimeRevolute<Scalar>{&jt.axis}, jt.placement, qd, parent, child, data.axis[j]);
+        joint_step<K>(RuntimeRevolute<Scalar>{&jt.axis}, jt.placement, model.identity_rotation(j), qd, parent, child, data.axis[j]);
         break;
       case JointType::prismatic:
-        joint_step<K>(RuntimePrismatic<Scalar>{&jt.axis}, jt.placement, qd, parent, child, data.axis[j]);
+        joint_step<K>(RuntimePrismatic<Scalar>{&jt.axis}, jt.placement, model.identity_rotation(j), qd, parent, child, data.axis[j]);
         break;
       case JointType::fixed:
-        joint_step<K>(Fixed{}, jt.placement, qd, parent, child, data.axis[j]);
+        joint_step<K>(Fixed{}, jt.placement, model.identity_rotation(j), qd, parent, child, data.axis[j]);
         break;
     }
   }

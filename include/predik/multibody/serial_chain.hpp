@@ -78,6 +78,7 @@ class SerialChain {
       }
     }
     normalize_axes(std::make_index_sequence<num_joints>{});
+    for (std::size_t i = 0; i < num_joints; ++i) identity_rotation_[i] = detail::is_identity_rotation(placement_[i].R);
     frame_name_[0] = "base";
     for (std::size_t i = 1; i <= num_joints; ++i) frame_name_[i] = "link" + std::to_string(i);
     const Scalar inf = Scalar(std::numeric_limits<double>::infinity());
@@ -146,6 +147,8 @@ class SerialChain {
   void set_acceleration_limit(const Vector& a) { acceleration_ = checked_positive(a, "set_acceleration_limit"); }
 
   const Placements& placements() const { return placement_; }
+  /// placements()[i].R is exactly the identity (used to skip a product).
+  bool identity_rotation(std::size_t i) const { return identity_rotation_[i]; }
   const JointTuple& joints() const { return joints_; }
   /// joint_T_frame of an extra frame (identity for base and link frames).
   Transform<Scalar> frame_offset(FrameIndex f) const {
@@ -204,6 +207,7 @@ class SerialChain {
   }
 
   Placements placement_;
+  std::array<bool, num_joints> identity_rotation_{};
   JointTuple joints_;
   std::array<std::string, num_joints> joint_name_;
   std::array<std::string, num_joints + 1> frame_name_;
@@ -228,8 +232,8 @@ inline void serial_fk(const SerialChain<Scalar, Joints...>& model, typename Seri
     } else {
       for (int k = 0; k <= K; ++k) qd[k] = Scalar(0);
     }
-    joint_step<K>(std::get<i>(model.joints()), model.placements()[i], qd, data.link[i], data.link[i + 1],
-                  data.axis[i]);
+    joint_step<K>(std::get<i>(model.joints()), model.placements()[i], model.identity_rotation(i), qd, data.link[i],
+                  data.link[i + 1], data.axis[i]);
   };
   (step(std::integral_constant<std::size_t, I>{}), ...);
   for (std::size_t e = 0; e < model.num_extra_frames(); ++e) {

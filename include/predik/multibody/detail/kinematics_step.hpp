@@ -49,23 +49,39 @@ inline void rotating_derivatives(const std::array<Vector3<S>, NW>& w, std::array
 /// Child frame motion from the parent's, for one joint, derivatives up to K.
 /// `qd[k]` = q^{(k)} of this joint (k = 0..K; unused for a fixed joint).
 /// `z` receives the world axis and its derivatives (unused for a fixed joint).
+/// `identity_rotation`: the placement's rotation is the identity (skips a 3x3 product).
 template <int K, class JointModel, class S>
-inline void joint_step(const JointModel& joint, const Transform<S>& placement, const S* qd,
+inline void joint_step(const JointModel& joint, const Transform<S>& placement, bool identity_rotation, const S* qd,
                        const FrameState<S>& parent, FrameState<S>& child, AxisDerivatives<S>& z) {
   static_assert(K >= 0 && K <= kMaxDerivativeOrder);
   using std::cos;
   using std::sin;
-  const Matrix3<S> M = parent.pose.R * placement.R;
-  std::array<Vector3<S>, K + 1> r;
-  r[0] = parent.pose.R * placement.p;
-  rotating_derivatives<K>(parent.w, r);
   constexpr JointType type = JointModel::type;
+  // R_child = R_parent (R_placement Rot(a, q)); the local factor is off the
+  // critical path of the recursion.
+  if constexpr (type == JointType::revolute) {
+    const S c = S(cos(qd[0])), s = S(sin(qd[0]));
+    if (identity_rotation) {
+      joint.rotate(parent.pose.R, c, s, child.pose.R);
+    } else {
+      Matrix3<S> L;
+      joint.rotate(placement.R, c, s, L);
+      child.pose.R.noalias() = parent.pose.R * L;
+    }
+  } else {
+    if (identity_rotation)
+      child.pose.R = parent.pose.R;
+    else
+      child.pose.R.noalias() = parent.pose.R * placement.R;
+  }
+  std::array<Vector3<S>, K + 1> r;
+  r[0].noalias() = parent.pose.R * placement.p;
+  rotating_derivatives<K>(parent.w, r);
   if constexpr (type != JointType::fixed) {
-    z[0] = joint.world_axis(M);
+    z[0] = joint.world_axis(child.pose.R);   // Rot(a, q) a = a: z = R_child a
     rotating_derivatives<K>(parent.w, z);
   }
   if constexpr (type == JointType::revolute) {
-    joint.rotate(M, S(cos(qd[0])), S(sin(qd[0])), child.pose.R);
     child.pose.p = parent.pose.p + r[0];
     for (int k = 1; k <= K; ++k) child.dp[k - 1] = parent.dp[k - 1] + r[k];
     for (int k = 0; k < K; ++k) {
@@ -74,7 +90,6 @@ inline void joint_step(const JointModel& joint, const Transform<S>& placement, c
       child.w[k] = acc;
     }
   } else if constexpr (type == JointType::prismatic) {
-    child.pose.R = M;
     child.pose.p = parent.pose.p + r[0] + z[0] * qd[0];
     for (int k = 1; k <= K; ++k) {
       Vector3<S> acc = parent.dp[k - 1] + r[k];
@@ -83,11 +98,19 @@ inline void joint_step(const JointModel& joint, const Transform<S>& placement, c
     }
     for (int k = 0; k < K; ++k) child.w[k] = parent.w[k];
   } else {
-    child.pose.R = M;
     child.pose.p = parent.pose.p + r[0];
     for (int k = 1; k <= K; ++k) child.dp[k - 1] = parent.dp[k - 1] + r[k];
     for (int k = 0; k < K; ++k) child.w[k] = parent.w[k];
   }
+}
+
+/// True when R is exactly the identity (then joint_step skips a product).
+template <class S>
+inline bool is_identity_rotation(const Matrix3<S>& R) {
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 3; ++j)
+      if (scalar_value(R(i, j)) != (i == j ? 1.0 : 0.0)) return false;
+  return true;
 }
 
 /// A frame rigidly attached to `base` by `offset` (base_T_frame), up to K.
