@@ -3,15 +3,23 @@
 // its JSON output and compares joint names, frame, placement and J..J^(K) with
 // load_urdf_file + forward_kinematics + frame_jacobians. Exit 0 on agreement.
 //
-// usage: check_cli_kinematics PREDIK_EXE URDF [ORDER]
+// usage: check_cli_kinematics PREDIK_EXE URDF
+//        check_cli_kinematics --expect-error SUBSTRING PREDIK_EXE ARGS...
+// The second form runs `PREDIK_EXE ARGS...` and passes if it exits with status
+// 1, prints nothing on stdout and exactly one line on stderr that starts with
+// "predik: error:" and contains SUBSTRING (bad input is reported, not crashed on).
 #include <array>
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
 #include <iostream>
 #include <random>
 #include <sstream>
 #include <string>
 #include <vector>
+
+#include <sys/wait.h>
+#include <unistd.h>
 
 #include <nlohmann/json.hpp>
 
@@ -51,7 +59,52 @@ std::string csv(const Eigen::VectorXd& v) {
   return s.str();
 }
 
-std::string quote(const std::string& s) { return "'" + s + "'"; }
+std::string quote(const std::string& s) {
+  std::string out = "'";
+  for (char c : s) out += c == '\'' ? std::string("'\\''") : std::string(1, c);
+  return out + "'";
+}
+
+int expect_error(const std::string& substring, int argc, char** argv) {
+  std::string command;
+  for (int i = 0; i < argc; ++i) command += (i ? " " : "") + quote(argv[i]);
+  std::string err_file = (std::filesystem::temp_directory_path() / "predik_cli_stderr_XXXXXX").string();
+  const int fd = mkstemp(err_file.data());
+  if (fd < 0) return 1;
+  close(fd);
+  FILE* pipe = popen((command + " 2>" + quote(err_file)).c_str(), "r");
+  if (!pipe) return 1;
+  std::string out;
+  char buffer[4096];
+  std::size_t n;
+  while ((n = std::fread(buffer, 1, sizeof buffer, pipe)) > 0) out.append(buffer, n);
+  const int status = pclose(pipe);
+  std::string err;
+  if (FILE* f = std::fopen(err_file.c_str(), "r")) {
+    while ((n = std::fread(buffer, 1, sizeof buffer, f)) > 0) err.append(buffer, n);
+    std::fclose(f);
+  }
+  std::remove(err_file.c_str());
+  std::cout << command << "\n  stderr: " << err;
+  bool ok = true;
+  if (!WIFEXITED(status) || WEXITSTATUS(status) != 1) {
+    std::cerr << "expected exit status 1, got raw status " << status << "\n";
+    ok = false;
+  }
+  if (!out.empty()) {
+    std::cerr << "expected no stdout, got: " << out << "\n";
+    ok = false;
+  }
+  if (err.rfind("predik: error: ", 0) != 0 || err.find('\n') != err.size() - 1) {
+    std::cerr << "expected one line starting with 'predik: error: '\n";
+    ok = false;
+  }
+  if (err.find(substring) == std::string::npos) {
+    std::cerr << "the message does not contain '" << substring << "'\n";
+    ok = false;
+  }
+  return ok ? 0 : 1;
+}
 
 template <int K>
 void check_state(const std::string& exe, const std::string& urdf, const predik::KinematicTree<double>& t,
@@ -102,6 +155,7 @@ void check_state(const std::string& exe, const std::string& urdf, const predik::
 }  // namespace
 
 int main(int argc, char** argv) {
+  if (argc >= 4 && std::string(argv[1]) == "--expect-error") return expect_error(argv[2], argc - 3, argv + 3);
   if (argc < 3) {
     std::cerr << "usage: check_cli_kinematics PREDIK_EXE URDF\n";
     return 2;
