@@ -1,0 +1,18 @@
+#pragma once
+/// \file
+/// Everything in predik's core (Eigen + Boost.Hana only). The optional parts
+/// that need a library are included on their own:
+///   predik/multibody/urdf.hpp   URDF loading (urdfdom; meson dependency 'predik-urdf')
+///   predik/qp/nlopt_slsqp.hpp   NLopt SLSQP backend (meson dependency 'predik-nlopt')
+///   predik/io/qp_json.hpp       QP JSON files (nlohmann-json)
+///   predik/retarget/retarget.hpp  motion retargeting tools (CSV, valve demo, driver, plots)
+
+#include "predik/spatial/spatial.hpp"
+#include "predik/cmtm/cmtm.hpp"
+#include "predik/multibody/multibody.hpp"
+#include "predik/trajectory/trajectory.hpp"
+#include "predik/qp/problem.hpp"
+#include "predik/qp/result.hpp"
+#include "predik/qp/solver_concept.hpp"
+#include "predik/qp/active_set.hpp"
+#include "predik/ik/ik.hpp"
