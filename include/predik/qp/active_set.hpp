@@ -97,9 +97,6 @@ class ActiveSetSolver {
   /// Solves `p` into `res` (see the file comment). Returns res.status.
   QpStatus solve(const Problem& p, Result& res) {
     info_ = ActiveSetInfo{};
-#ifdef PREDIK_QP_DEBUG
-    dbg_p_ = &p;
-#endif
     res.iterations = 0;
     const Eigen::Index n = p.num_variables();
     const Eigen::Index m = p.num_rows();
@@ -430,9 +427,6 @@ class ActiveSetSolver {
     act_eq_(k) = eq;
     u_(k) = u;
     k_ = k + 1;
-#ifdef PREDIK_QP_DEBUG
-    check_factor(*dbg_p_, "add");
-#endif
   }
 
   /// Removes the constraint at position j of W.
@@ -464,30 +458,8 @@ class ActiveSetSolver {
       }
     }
     k_ = k - 1;
-#ifdef PREDIK_QP_DEBUG
-    check_factor(*dbg_p_, "drop");
-#endif
   }
 
-#ifdef PREDIK_QP_DEBUG
-  void check_factor(const Problem& p, const char* where) {
-    const Eigen::Index n = n_;
-    Eigen::MatrixXd Nm(n, k_);
-    for (Eigen::Index j = 0; j < k_; ++j) {
-      Eigen::VectorXd a(n);
-      const Eigen::Index c = act_id_(j);
-      if (c < n) a = Eigen::VectorXd::Unit(n, c); else a = p.A.row(c - n).transpose();
-      Nm.col(j) = act_side_(j) * a;
-    }
-    Eigen::MatrixXd Ld = L_.topLeftCorner(n, n);
-    Eigen::MatrixXd LN = Ld.template triangularView<Eigen::Lower>().solve(Nm);
-    Eigen::MatrixXd Ru = R_.topLeftCorner(k_, k_); for (Eigen::Index a = 0; a < k_; ++a) for (Eigen::Index b = 0; b < a; ++b) Ru(a, b) = 0;
-    Eigen::MatrixXd QR = Eigen::MatrixXd(Q_.topLeftCorner(n, n)).leftCols(k_) * Ru;
-    double e = (LN - QR).norm();
-    double o = (Q_.topLeftCorner(n, n).transpose() * Q_.topLeftCorner(n, n) - Eigen::MatrixXd::Identity(n, n)).norm();
-    if (e > 1e-10 || o > 1e-10) std::printf("FACTOR %s: k=%ld err=%g orth=%g\n", where, (long)k_, e, o);
-  }
-#endif
   bool is_active(Eigen::Index c) const {
     for (Eigen::Index j = 0; j < k_; ++j)
       if (act_id_(j) == c) return true;
@@ -589,8 +561,6 @@ class ActiveSetSolver {
     // Initial working set, put into the factors without moving x: fixed variables and
     // (warm) bounds first (column swaps while Q_2 still holds unit vectors), then
     // equality rows and (warm) rows. Dependent constraints are skipped.
-    Q_.topLeftCorner(n, n).setIdentity();
-    k_ = 0;
     bool dep_eq = false;
     auto push = [&](Eigen::Index c, int side, bool eq) {
       if (k_ >= n) return false;
@@ -607,16 +577,30 @@ class ActiveSetSolver {
       if (l == u || !(std::abs(side > 0 ? l : u) < inf)) return 0;
       return side;
     };
-    for (Eigen::Index i = 0; i < n; ++i)
-      if (p.lb(i) == p.ub(i) && !push(i, 1, true)) dep_eq = true;
-    if (warm)
+    // Equalities have priority: if one is dependent on warm-started bounds, start over
+    // with all equalities first (warm constraints then join only where independent).
+    for (int pass = 0; pass < 2; ++pass) {
+      const bool eq_first = pass == 1 || !warm;
+      Q_.topLeftCorner(n, n).setIdentity();
+      k_ = 0;
+      dep_eq = false;
+      bool warm_in = false;
       for (Eigen::Index i = 0; i < n; ++i)
-        if (const int side = warm_side(i)) push(i, side, false);
-    for (Eigen::Index j = 0; j < m; ++j)
-      if (p.lA(j) == p.uA(j) && row_norm_(j) > Scalar(0) && !push(n + j, 1, true)) dep_eq = true;
-    if (warm)
+        if (p.lb(i) == p.ub(i) && !push(i, 1, true)) dep_eq = true;
+      if (!eq_first)
+        for (Eigen::Index i = 0; i < n; ++i)
+          if (const int side = warm_side(i)) warm_in |= push(i, side, false);
       for (Eigen::Index j = 0; j < m; ++j)
-        if (const int side = warm_side(n + j)) push(n + j, side, false);
+        if (p.lA(j) == p.uA(j) && row_norm_(j) > Scalar(0) && !push(n + j, 1, true)) dep_eq = true;
+      if (dep_eq && warm_in) continue;
+      if (eq_first && warm)
+        for (Eigen::Index i = 0; i < n; ++i)
+          if (const int side = warm_side(i)) push(i, side, false);
+      if (warm)
+        for (Eigen::Index j = 0; j < m; ++j)
+          if (const int side = warm_side(n + j)) push(n + j, side, false);
+      break;
+    }
     // x, u: the minimizer over W (the unconstrained minimizer when W is empty)
     recompute(p, k_ > 0 ? refinements_ : 0);
     if (dep_eq) {
@@ -687,14 +671,6 @@ class ActiveSetSolver {
         }
         const Scalar s = slack(p, pc, pside);
         const Scalar t2 = dep ? inf : -s / d2;
-#ifdef PREDIK_QP_DEBUG
-        std::printf("p=%ld side=%d s=%g dep=%d d2=%g t1=%g l=%ld k=%ld\n", (long)pc, pside, double(s), int(dep), double(d2), double(t1), (long)l, (long)k_);
-#endif
-#ifdef PREDIK_QP_DEBUG
-        if (dep && l < 0) {
-          for (Eigen::Index j = 0; j < k_; ++j) std::printf("  W[%ld]: c=%d side=%d eq=%d u=%g r=%g slack=%g\n", (long)j, act_id_(j), act_side_(j), int(act_eq_(j)), double(u_(j)), double(r_(j)), double(slack(p, act_id_(j), act_side_(j))));
-        }
-#endif
         if (dep && l < 0) {
           // n_p = N r with r <= 0 on the inequalities: infeasible, unless the violation
           // is drift; then recompute x, u from W (dropping p's partial steps) and rescan
@@ -752,9 +728,6 @@ class ActiveSetSolver {
     return true;
   }
 
-#ifdef PREDIK_QP_DEBUG
-  const Problem* dbg_p_ = nullptr;
-#endif
   QpSettings settings_{};
   ActiveSetInfo info_{};
   Eigen::Index cap_n_ = -1, cap_m_ = -1;
