@@ -22,7 +22,7 @@
 /// file, malformed XML, unknown or unsupported joint type, a link with two
 /// parents, a cycle, several roots, a missing link, a zero axis, non-finite or
 /// malformed numbers, a mimic of an unknown joint. Defects outside what the
-/// validator checks (e.g. a bad <inertial>) are reported with urdfdom's own
+/// validator checks (e.g. a <robot> without a name) are reported in urdfdom's own
 /// words, captured from console_bridge instead of printed.
 
 #include <algorithm>
@@ -30,6 +30,7 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <limits>
 #include <map>
 #include <set>
 #include <sstream>
