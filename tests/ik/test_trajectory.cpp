@@ -152,3 +152,27 @@ TEST_CASE("CubicBSpline rejects a horizon that leaves the spline") {
   CHECK_NOTHROW((CubicBSpline<5, 8>(0.005, 0.02)));
   CHECK_THROWS_AS((CubicBSpline<5, 8>(-0.005, 0.02)), std::invalid_argument);
 }
+
+#include "predik/ik/task.hpp"
+
+TEST_CASE("SampledReference interpolates position and velocity linearly, orientation by slerp, holds outside") {
+  using V6 = Eigen::Matrix<double, 6, 1>;
+  Transform<double> a, b;
+  a.p = Eigen::Vector3d(0, 0, 0);
+  b.p = Eigen::Vector3d(1, 2, 3);
+  b.R = Eigen::AngleAxisd(1.0, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+  const V6 va = V6::Zero(), vb = V6::Ones();
+  const SampledReference<double> ref({0.0, 2.0}, {a, b}, {va, vb});
+  TaskReference<double> out;
+  ref(0.5, out);
+  CHECK((out.pose.p - Eigen::Vector3d(0.25, 0.5, 0.75)).norm() < 1e-14);
+  CHECK((out.velocity - 0.25 * V6::Ones()).norm() < 1e-14);
+  CHECK((out.pose.R - Eigen::AngleAxisd(0.25, Eigen::Vector3d::UnitZ()).toRotationMatrix()).norm() < 1e-12);
+  ref(5.0, out);
+  CHECK((out.pose.p - b.p).norm() == 0.0);
+  CHECK(out.velocity.norm() == 0.0);
+  ref(-1.0, out);
+  CHECK(out.pose.p.norm() == 0.0);
+  CHECK_THROWS_AS(SampledReference<double>({0.0, 0.0}, {a, b}, {va, vb}), std::invalid_argument);
+  CHECK_THROWS_AS(SampledReference<double>({0.0, 1.0}, {a}, {va, vb}), std::invalid_argument);
+}
