@@ -176,7 +176,7 @@ void run_main(const Args& a) {
 }
 
 /// K x Q_qddot study for every method, the Jacobian-prediction x integration ablation,
-/// and the accuracy of the future Jacobian along the standard-IK... along the Newmark trajectory.
+/// and the accuracy of the future Jacobian along the Newmark and B-spline trajectories.
 void run_study(const Args& a) {
   const std::string dir = a.study;
   ensure_dir(dir);

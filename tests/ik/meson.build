@@ -1,4 +1,7 @@
 # tests of the ik layer (trajectory parameterizations, future Jacobians, error dynamics, PredictiveIK)
+# The PredictiveIK TUs build with -O1: half the compile time of -O2 (about 35 s instead of 72 s of CPU
+# for test_ik.cpp), and the suites still run in about a second.
+ik_fast_build = ['optimization=1']
 test('ik_trajectory',
   executable('test_ik_trajectory', 'test_trajectory.cpp',
     link_with: test_main, dependencies: test_deps, cpp_args: test_args),
@@ -6,20 +9,24 @@ test('ik_trajectory',
 ik_src_inc = include_directories('../../src')
 test('ik_planar4',
   executable('test_ik_planar4', 'test_planar4.cpp',
+    override_options: ik_fast_build,
     include_directories: ik_src_inc,
     link_with: test_main, dependencies: test_deps, cpp_args: test_args),
   suite: 'ik', timeout: 300)
 ik_json_dep = dependency('nlohmann_json')
 test('ik_predictive',
   executable('test_ik_predictive', 'test_ik.cpp',
+    override_options: ik_fast_build,
     link_with: test_main, dependencies: test_deps + [ik_json_dep], cpp_args: test_args),
   suite: 'ik', timeout: 300)
 test('ik_elimination',
   executable('test_ik_elimination', 'test_ik_elimination.cpp',
+    override_options: ik_fast_build,
     link_with: test_main, dependencies: test_deps, cpp_args: test_args),
   suite: 'ik', timeout: 300)
 test('ik_noalloc',
   executable('test_ik_noalloc', 'test_ik_noalloc.cpp',
+    override_options: ik_fast_build,
     include_directories: ik_src_inc,
     link_with: test_main, dependencies: test_deps, cpp_args: test_args),
   suite: 'ik', timeout: 300)
