@@ -1,6 +1,6 @@
 // QP benchmarks: ActiveSetSolver against NLopt SLSQP on IK-shaped QPs
 // (joints + slacks, joint box, J qd - s = b; warm and cold) and on the
-// Maros-Meszaros problems of /work/shared/qp. See docs/bench_qp.md.
+// Maros-Meszaros problems of /work/shared/qp. See docs/benchmarks.md.
 #include <benchmark/benchmark.h>
 
 #include <algorithm>

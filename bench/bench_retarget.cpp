@@ -1,4 +1,4 @@
-// Retargeting benchmarks (docs/bench_retarget.md): the step time of the
+// Retargeting benchmarks (docs/benchmarks.md): the step time of the
 // standard IK, Newmark-beta and B-splines on the shipped humanoid
 // (data/robots/hrp4_upper.urdf, 16 joints) with two 6-D hand tasks, and the
 // throughput of a whole 60 s clip at 200 Hz.
