@@ -116,11 +116,11 @@ void plot_comparison(const std::string& dir, const std::vector<Method>& methods)
     << "set title 'tracking error norm |e|'\nset ylabel '|e| (m)'\nset logscale y\nset format y '10^{%L}'\nplot ";
   for (std::size_t k = 0; k < methods.size(); ++k)
     f << (k ? ", " : "") << "'" << dir << "/" << method_name(methods[k]) << ".csv' every ::1 using 1:(sqrt($2**2+$3**2)+1e-9) with lines lw 1.5 title '" << method_name(methods[k]) << "'";
-  f << "\nset title 'velocity of joint 2'\nset ylabel 'dq2 (rad/s)'\nunset logscale y\nplot ";
+  f << "\nset title 'velocity of joint 2'\nset ylabel 'dq2 (rad/s)'\nunset logscale y\nset format y '%g'\nplot ";
   for (std::size_t k = 0; k < methods.size(); ++k)
     f << (k ? ", " : "") << "'" << dir << "/" << method_name(methods[k]) << ".csv' every ::1 using 1:9 with lines lw 1.5 title '" << method_name(methods[k]) << "'";
   f << "\nmax2(a,b) = (a > b ? a : b)\namax(a,b,c,d) = max2(max2(abs(a),abs(b)),max2(abs(c),abs(d)))\n"
-    << "set title 'largest joint acceleration max_i |ddq_i|'\nset ylabel 'max_i |ddq_i| (rad/s^2)'\nset logscale y\nplot ";
+    << "set title 'largest joint acceleration max_i |ddq_i|'\nset ylabel 'max_i |ddq_i| (rad/s^2)'\nset logscale y\nset format y '10^{%L}'\nplot ";
   for (std::size_t k = 0; k < methods.size(); ++k)
     f << (k ? ", " : "") << "'" << dir << "/" << method_name(methods[k]) << ".csv' every ::1 using 1:(amax($12,$13,$14,$15)+1e-6) with lines lw 1.5 title '" << method_name(methods[k]) << "'";
   f << "\nunset multiplot\n";
