@@ -12,8 +12,12 @@ int main(int argc, char** argv) {
   predik::cli::add_retarget_commands(app);
   try {
     app.parse(argc, argv);
+  } catch (const CLI::Success& e) {
+    return app.exit(e);  // --help, --help-all, --version
   } catch (const CLI::ParseError& e) {
-    return app.exit(e);
+    // Bad command line: one line naming the problem, like every other error.
+    std::fprintf(stderr, "predik: error: %s (see 'predik --help')\n", e.what());
+    return 1;
   } catch (const std::exception& e) {
     std::fprintf(stderr, "predik: error: %s\n", e.what());
     return 1;
