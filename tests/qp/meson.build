@@ -5,6 +5,11 @@ test_qp_nomalloc = executable('test_qp_nomalloc', 'test_qp_nomalloc.cpp',
   link_with: test_main, dependencies: test_deps, cpp_args: test_args)
 test('qp_nomalloc', test_qp_nomalloc, suite: 'qp')
 
+# the warm-start fast path (guess and verify) against cold solves
+test_qp_guess = executable('test_qp_guess', 'test_qp_warm_guess.cpp',
+  link_with: test_main, dependencies: test_deps, cpp_args: test_args)
+test('qp_guess', test_qp_guess, suite: 'qp', timeout: 300)
+
 if nlopt_dep.found()
   test_qp = executable('test_qp', 'test_qp_random.cpp', 'test_qp_reference.cpp',
     link_with: test_main, dependencies: test_deps + [predik_nlopt_dep, qp_json_dep], cpp_args: test_args)

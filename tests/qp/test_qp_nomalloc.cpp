@@ -57,6 +57,38 @@ TEST_CASE("fixed-size QpProblem<double, 13, 6>: solve does not allocate, cold an
   CHECK(optimal == 50);
 }
 
+TEST_CASE("the warm-start fast path (guess and verify) does not allocate") {
+  std::mt19937_64 rng(3);
+  predik::QpProblem<double, 13, 6> p;
+  predik::QpResult<double, 13, 6> r;
+  predik::ActiveSetSolver<double, 13, 6> s;
+  predik::ActiveSetSolver<double> sd;
+  sd.reserve(13, 6);
+  predik::QpProblem<double> pd(13, 6);
+  predik::QpResult<double> rd(13, 6);
+  s.settings().warm_start = true;
+  sd.settings().warm_start = true;
+  int verified = 0;
+  for (int t = 0; t < 40; ++t) {
+    fill_ik(p, rng);
+    if (t % 2) p.H(0, 1) = p.H(1, 0) = 1e-3;   // dense H: the Cholesky of H_FF
+    pd.H = p.H; pd.g = p.g; pd.lb = p.lb; pd.ub = p.ub; pd.A = p.A; pd.lA = p.lA; pd.uA = p.uA;
+    REQUIRE(s.solve(p, r) == QpStatus::optimal);     // the working set of p
+    REQUIRE(sd.solve(pd, rd) == QpStatus::optimal);
+    Eigen::internal::set_is_malloc_allowed(false);
+    const QpStatus st = s.solve(p, r);               // again: the guess is right
+    const QpStatus std_ = sd.solve(pd, rd);
+    Eigen::internal::set_is_malloc_allowed(true);
+    CAPTURE(t);
+    REQUIRE(st == QpStatus::optimal);
+    REQUIRE(std_ == QpStatus::optimal);
+    verified += s.info().guess_verified && sd.info().guess_verified;
+    CHECK(predik::test::kkt_residuals(p, r).max() <= 1e-9);
+    CHECK(predik::test::kkt_residuals(pd, rd).max() <= 1e-9);
+  }
+  CHECK(verified == 40);
+}
+
 TEST_CASE("dynamic sizes: solve does not allocate after reserve()") {
   std::mt19937_64 rng(2);
   predik::ActiveSetSolver<double> s;

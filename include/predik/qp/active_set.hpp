@@ -23,12 +23,20 @@
 /// when rho |x_{k+1} - x_k| (the stationarity residual of the original problem)
 /// is below tolerance; unboundedness is certified by a recession direction.
 ///
+/// Warm start: the previous working set is first tried directly ("guess and
+/// verify", verify_guess): its equality-constrained QP is solved over the free
+/// variables (bounds of W fix theirs) with a Schur complement, and accepted with 0
+/// iterations only if the KKT conditions hold; otherwise the dual method starts
+/// from that working set.
+///
 /// See docs/qp.md for the anti-cycling rule, tolerances and results.
 
 #include <Eigen/Core>
 #include <cmath>
 #include <cstdint>
+#include <cstring>
 #include <limits>
+#include <type_traits>
 
 #include "predik/qp/problem.hpp"
 #include "predik/qp/result.hpp"
@@ -41,6 +49,7 @@ struct ActiveSetInfo {
   int outer_iterations = 0;   ///< proximal-point passes (1 when H is positive definite)
   double rho = 0.0;           ///< proximal weight used (0 when H is positive definite)
   bool factor_reused = false; ///< Cholesky factor reused from the previous solve
+  bool guess_verified = false; ///< warm start: the previous working set satisfied KKT directly (0 iterations)
 };
 
 template <class Scalar_ = double, int N_ = Eigen::Dynamic, int M_ = Eigen::Dynamic>
@@ -89,6 +98,14 @@ class ActiveSetSolver {
     act_id_.resize(nn);
     act_side_.resize(nn);
     act_eq_.resize(nn);
+    fix_.resize(nn);
+    free_.resize(nn);
+    fixed_.resize(nn);
+    wrow_.resize(nn);
+    dinv_.resize(nn);
+    Kf_.resize(nn, nn);
+    V_.resize(nn, nn);
+    S_.resize(nn, nn);
     Ax_.resize(mm);
     row_norm_.resize(mm);
     have_factor_ = false;
@@ -100,25 +117,26 @@ class ActiveSetSolver {
     res.iterations = 0;
     const Eigen::Index n = p.num_variables();
     const Eigen::Index m = p.num_rows();
-    if (!valid(p)) return fail(res, QpStatus::invalid_input, n, m);
+    if (!valid_sizes(p)) return fail(res, QpStatus::invalid_input, n, m);
     reserve(n, m);
+    // H equal to the H of the stored factor (validated when it was factored): reuse
+    const bool reuse = have_factor_ && fact_n_ == n && same_h(p.H);
+    if (!valid_values(p, !reuse)) return fail(res, QpStatus::invalid_input, n, m);
     n_ = n;
     m_ = m;
     if (res.x.size() != n || res.y_bounds.size() != n || res.y_rows.size() != m ||
         res.active_bounds.size() != n || res.active_rows.size() != m) {
       res.resize(n, m);
     }
-    for (Eigen::Index j = 0; j < m; ++j) row_norm_(j) = p.A.row(j).norm();
 
     // --- factor H (+ rho I) --------------------------------------------------
-    Scalar hmax(0);
-    for (Eigen::Index i = 0; i < n; ++i) hmax = std::max(hmax, Scalar(std::abs(p.H(i, i))));
-    const Scalar scale = std::max(Scalar(1), hmax);
     rho_ = Scalar(0);
-    bool reuse = have_factor_ && fact_n_ == n && Hc_.topLeftCorner(n, n) == p.H;
     if (reuse) {
       rho_ = fact_rho_;
     } else {
+      Scalar hmax(0);
+      for (Eigen::Index i = 0; i < n; ++i) hmax = std::max(hmax, Scalar(std::abs(p.H(i, i))));
+      const Scalar scale = std::max(Scalar(1), hmax);
       have_factor_ = false;
       if (!cholesky(p.H, Scalar(0), Scalar(1e-11) * scale)) {
         rho_ = Scalar(1e-7) * scale;
@@ -132,6 +150,8 @@ class ActiveSetSolver {
       for (Eigen::Index i = 0; i < n && diag_; ++i)
         for (Eigen::Index j = 0; j < i; ++j)
           if (p.H(i, j) != Scalar(0)) { diag_ = false; break; }
+      if (diag_)
+        for (Eigen::Index i = 0; i < n; ++i) dinv_(i) = Scalar(1) / L_(i, i);
       Scalar lmin = std::numeric_limits<Scalar>::infinity(), lmax(0);
       for (Eigen::Index i = 0; i < n; ++i) {
         lmin = std::min(lmin, Scalar(L_(i, i)));
@@ -144,6 +164,12 @@ class ActiveSetSolver {
     info_.rho = double(rho_);
 
     const bool warm = settings_.warm_start && ws_valid(res, n, m);
+    if (warm && rho_ == Scalar(0) && verify_guess(p, res)) {
+      info_.guess_verified = true;
+      info_.outer_iterations = 1;
+      return res.status;
+    }
+    for (Eigen::Index j = 0; j < m; ++j) row_norm_(j) = p.A.row(j).norm();
     int iters = 0;
     QpStatus st;
     if (rho_ == Scalar(0)) {
@@ -199,6 +225,254 @@ class ActiveSetSolver {
   }
 
  private:
+  /// Warm-start fast path ("guess and verify"). Takes the working set W of `res`
+  /// (plus every equality of p), fixes the variables of its bounds, and solves the
+  /// equality-constrained QP of W over the free variables F directly:
+  ///   H_FF x_F + A_WF^T y = c := -(g_F + H_FB x_B),   A_WF x_F = e := t_W - A_WB x_B,
+  /// with H_FF = K K^T (Cholesky; K = the diagonal of L when H is diagonal),
+  /// V = K^{-1} A_WF^T, the Schur complement S = V^T V = C C^T (Cholesky),
+  ///   S y = V^T K^{-1} c - e,   K^T x_F = K^{-1} c - V y,
+  /// and the bound multipliers from stationarity, y_B = -(H x + g + A^T y)_B.
+  /// The point is accepted only if it satisfies the KKT conditions: every bound and
+  /// row feasible (feas_tol), the sides of W held, the multipliers of the
+  /// inequalities of W of the right sign, and the stationarity residual on F
+  /// small; H is positive definite here (rho_ == 0), so KKT means optimal. Then
+  /// res is written (0 iterations) and true returned; otherwise false and nothing
+  /// of res is changed (the dual method then starts from the same working set).
+  /// O(n m + |W|^2 n) for diagonal H, plus O(|F|^3) for the Cholesky of H_FF otherwise.
+  bool verify_guess(const Problem& p, Result& res) {
+    using std::abs;
+    using std::sqrt;
+    const Eigen::Index n = n_, m = m_;
+    const Scalar inf = std::numeric_limits<Scalar>::infinity();
+    // Plain loops over elements: at these sizes (n ~ 13) the set-up of small dynamic
+    // Eigen blocks costs more than the arithmetic.
+    // --- W: fixed variables (fix_: 0 free, 1 lower, -1 upper, 2 equality) and rows ---
+    Eigen::Index f = 0, nb = 0;
+    for (Eigen::Index i = 0; i < n; ++i) {
+      const ActiveSide as = res.active_bounds(i);
+      const Scalar l = p.lb(i), u = p.ub(i);
+      int st = 0;
+      if (l == u) st = 2;
+      else if (as == ActiveSide::lower && l > -inf) st = 1;
+      else if (as == ActiveSide::upper && u < inf) st = -1;
+      fix_(i) = st;
+      if (st == 0) {
+        free_(f++) = int(i);
+        x_(i) = Scalar(0);
+      } else {
+        fixed_(nb++) = int(i);
+        x_(i) = st == -1 ? u : l;
+      }
+    }
+    // rows of W: act_side_ holds 1 (lower), -1 (upper), 2 (equality) for wrow_
+    Eigen::Index kr = 0;
+    for (Eigen::Index j = 0; j < m; ++j) {
+      const ActiveSide as = res.active_rows(j);
+      const Scalar l = p.lA(j), u = p.uA(j);
+      int st = 0;
+      if (l == u) st = 2;
+      else if (as == ActiveSide::lower && l > -inf) st = 1;
+      else if (as == ActiveSide::upper && u < inf) st = -1;
+      if (st == 0) continue;
+      // more rows than free variables: dependent, left to the dual method (a zero
+      // row is caught below by the pivot test of the Schur complement)
+      if (kr >= f) return false;
+      wrow_(kr) = int(j);
+      act_side_(kr) = st;
+      bw_(kr) = st == -1 ? u : l;   // t_j
+      ++kr;
+    }
+    // --- right-hand sides: c on F (in d_), e = t - A_WB x_B on the rows of W (in bw_) ---
+    if (diag_) {
+      for (Eigen::Index a = 0; a < f; ++a) d_(a) = -p.g(free_(a));
+    } else {
+      for (Eigen::Index a = 0; a < f; ++a) {
+        const Eigen::Index i = free_(a);
+        Scalar t = p.g(i);
+        for (Eigen::Index b = 0; b < nb; ++b) t += p.H(i, fixed_(b)) * x_(fixed_(b));
+        d_(a) = -t;
+      }
+    }
+    for (Eigen::Index r = 0; r < kr; ++r) {
+      const Eigen::Index j = wrow_(r);
+      Scalar t = bw_(r);
+      for (Eigen::Index b = 0; b < nb; ++b) t -= p.A(j, fixed_(b)) * x_(fixed_(b));
+      bw_(r) = t;
+    }
+    // --- K K^T = H_FF; v = K^{-1} c; V = K^{-1} A_WF^T (column r of V_ for row r of W) ---
+    if (diag_) {
+      for (Eigen::Index a = 0; a < f; ++a) {
+        const Scalar ki = dinv_(free_(a));   // 1 / L_ii
+        v_(a) = d_(a) * ki;
+      }
+      for (Eigen::Index r = 0; r < kr; ++r) {
+        const Eigen::Index j = wrow_(r);
+        for (Eigen::Index a = 0; a < f; ++a) V_(a, r) = p.A(j, free_(a)) * dinv_(free_(a));
+      }
+    } else {
+      for (Eigen::Index b = 0; b < f; ++b) {
+        const Eigen::Index ib = free_(b);
+        Scalar s = p.H(ib, ib) - Kf_.row(b).head(b).squaredNorm();
+        if (!(s > Scalar(0))) return false;
+        const Scalar kbb = sqrt(s);
+        Kf_(b, b) = kbb;
+        for (Eigen::Index a = b + 1; a < f; ++a)
+          Kf_(a, b) = (p.H(free_(a), ib) - Kf_.row(a).head(b).dot(Kf_.row(b).head(b))) / kbb;
+      }
+      for (Eigen::Index a = 0; a < f; ++a) {
+        const Eigen::Index i = free_(a);
+        const Scalar kaa = Kf_(a, a);
+        v_(a) = (d_(a) - Kf_.row(a).head(a).dot(v_.head(a))) / kaa;
+        for (Eigen::Index r = 0; r < kr; ++r)
+          V_(a, r) = (p.A(wrow_(r), i) - Kf_.row(a).head(a).dot(V_.col(r).head(a))) / kaa;
+      }
+    }
+    // --- S = V^T V = C C^T (C in the lower triangle of S_); y = S^{-1}(V^T v - e) in r_ ---
+    for (Eigen::Index r = 0; r < kr; ++r) {
+      const Scalar* vr = &V_(0, r);
+      for (Eigen::Index q = r; q < kr; ++q) S_(q, r) = dot_n(&V_(0, q), vr, f);
+      r_(r) = dot_n(vr, v_.data(), f) - bw_(r);
+    }
+    for (Eigen::Index r = 0; r < kr; ++r) {
+      const Scalar srr = S_(r, r);
+      Scalar s = srr;
+      for (Eigen::Index q = 0; q < r; ++q) s -= S_(r, q) * S_(r, q);
+      // a (nearly) dependent row of W: left to the dual method
+      if (!(s > Scalar(1e-12) * srr)) return false;
+      const Scalar crr = sqrt(s);
+      S_(r, r) = crr;
+      for (Eigen::Index q = r + 1; q < kr; ++q) {
+        Scalar t = S_(q, r);
+        for (Eigen::Index l = 0; l < r; ++l) t -= S_(q, l) * S_(r, l);
+        S_(q, r) = t / crr;
+      }
+    }
+    for (Eigen::Index r = 0; r < kr; ++r) {
+      Scalar t = r_(r);
+      for (Eigen::Index l = 0; l < r; ++l) t -= S_(r, l) * r_(l);
+      r_(r) = t / S_(r, r);
+    }
+    for (Eigen::Index r = kr - 1; r >= 0; --r) {
+      Scalar t = r_(r);
+      for (Eigen::Index l = r + 1; l < kr; ++l) t -= S_(l, r) * r_(l);
+      r_(r) = t / S_(r, r);
+    }
+    // --- x_F: K^T x_F = v - V y ---
+    for (Eigen::Index a = 0; a < f; ++a) z_(a) = v_(a);
+    for (Eigen::Index r = 0; r < kr; ++r) {
+      const Scalar yr = r_(r);
+      for (Eigen::Index a = 0; a < f; ++a) z_(a) -= V_(a, r) * yr;
+    }
+    if (diag_) {
+      for (Eigen::Index a = 0; a < f; ++a) x_(free_(a)) = z_(a) * dinv_(free_(a));
+    } else {
+      for (Eigen::Index a = f - 1; a >= 0; --a) {
+        Scalar t = z_(a);
+        for (Eigen::Index b = a + 1; b < f; ++b) t -= Kf_(b, a) * z_(b);
+        z_(a) = t / Kf_(a, a);
+        x_(free_(a)) = z_(a);
+      }
+    }
+    // --- verify: finite, primal feasibility of every bound and row, W held ---
+    // (x * 0 is 0 for finite x, NaN otherwise)
+    Scalar nanchk(0);
+    for (Eigen::Index a = 0; a < f; ++a) nanchk += x_(free_(a)) * Scalar(0);
+    for (Eigen::Index r = 0; r < kr; ++r) nanchk += r_(r) * Scalar(0);
+    if (!(nanchk == Scalar(0))) return false;
+    for (Eigen::Index a = 0; a < f; ++a) {
+      const Eigen::Index i = free_(a);
+      if (x_(i) - p.lb(i) < -feas_tol(p.lb(i)) || p.ub(i) - x_(i) < -feas_tol(p.ub(i))) return false;
+    }
+    {
+      const Eigen::Index sa = Problem::MatrixMN::IsRowMajor ? 1 : p.A.outerStride();
+      Eigen::Index r = 0;
+      for (Eigen::Index j = 0; j < m; ++j) {
+        const Scalar ax = n > 0 ? dot_n(&p.A(j, 0), x_.data(), n, sa) : Scalar(0);
+        if (r < kr && wrow_(r) == j) {
+          const Scalar t = act_side_(r) == -1 ? p.uA(j) : p.lA(j);
+          if (abs(ax - t) > feas_tol(t)) return false;
+          ++r;
+          continue;
+        }
+        if (ax - p.lA(j) < -feas_tol(p.lA(j)) || p.uA(j) - ax < -feas_tol(p.uA(j))) return false;
+      }
+    }
+    // --- stationarity: w = H x + g + A_W^T y (in w_; A_W^T y in e1_, H x in dx_);
+    //     y_B = -w_B, the residual is w_F ---
+    for (Eigen::Index i = 0; i < n; ++i) e1_(i) = Scalar(0);
+    for (Eigen::Index r = 0; r < kr; ++r) {
+      const Eigen::Index j = wrow_(r);
+      const Scalar yr = r_(r);
+      for (Eigen::Index i = 0; i < n; ++i) e1_(i) += p.A(j, i) * yr;
+    }
+    if (diag_) {
+      for (Eigen::Index i = 0; i < n; ++i) dx_(i) = p.H(i, i) * x_(i);
+    } else {
+      dx_.head(n).noalias() = p.H * x_.head(n);
+    }
+    Scalar hx(0), gm(0), aty(0);
+    for (Eigen::Index i = 0; i < n; ++i) {
+      hx = std::max(hx, Scalar(abs(dx_(i))));
+      gm = std::max(gm, Scalar(abs(p.g(i))));
+      aty = std::max(aty, Scalar(abs(e1_(i))));
+      w_(i) = dx_(i) + p.g(i) + e1_(i);
+    }
+    const Scalar sc = Scalar(1) + std::max({hx, gm, aty});
+    Scalar res_f(0);
+    for (Eigen::Index a = 0; a < f; ++a) res_f = std::max(res_f, Scalar(abs(w_(free_(a)))));
+    if (!(res_f <= Scalar(0.1) * Scalar(settings_.tolerance) * sc)) return false;
+    // --- dual feasibility: u >= 0 on the inequalities of W (y < 0 at lower, > 0 at upper) ---
+    Scalar umax(0);
+    for (Eigen::Index b = 0; b < nb; ++b) umax = std::max(umax, Scalar(abs(w_(fixed_(b)))));
+    for (Eigen::Index r = 0; r < kr; ++r) umax = std::max(umax, Scalar(abs(r_(r))));
+    const Scalar utol = Scalar(1e-13) * (Scalar(1) + umax);
+    for (Eigen::Index b = 0; b < nb; ++b) {
+      const Eigen::Index i = fixed_(b);
+      if ((fix_(i) == 1 && w_(i) < -utol) || (fix_(i) == -1 && w_(i) > utol)) return false;
+    }
+    for (Eigen::Index r = 0; r < kr; ++r)
+      if ((act_side_(r) == 1 && r_(r) > utol) || (act_side_(r) == -1 && r_(r) < -utol)) return false;
+    // --- KKT holds: write the result ---
+    Scalar obj(0);
+    for (Eigen::Index i = 0; i < n; ++i) {
+      const int st = fix_(i);
+      res.x(i) = x_(i);
+      obj += (Scalar(0.5) * dx_(i) + p.g(i)) * x_(i);
+      res.y_bounds(i) = st == 0 ? Scalar(0) : -w_(i);
+      res.active_bounds(i) = st == 0 ? ActiveSide::inactive
+                             : st == 2 ? ActiveSide::equality
+                             : (st == 1 ? ActiveSide::lower : ActiveSide::upper);
+    }
+    for (Eigen::Index j = 0; j < m; ++j) {
+      res.y_rows(j) = Scalar(0);
+      res.active_rows(j) = ActiveSide::inactive;
+    }
+    for (Eigen::Index r = 0; r < kr; ++r) {
+      const int st = act_side_(r);
+      res.y_rows(wrow_(r)) = r_(r);
+      res.active_rows(wrow_(r)) = st == 2 ? ActiveSide::equality : (st == 1 ? ActiveSide::lower : ActiveSide::upper);
+    }
+    res.objective = obj;
+    res.iterations = 0;
+    res.status = QpStatus::optimal;
+    return true;
+  }
+
+  /// sum_i a[i s] b[i] with four accumulators
+  static Scalar dot_n(const Scalar* a, const Scalar* b, Eigen::Index len, Eigen::Index sa = 1) {
+    Scalar s0(0), s1(0), s2(0), s3(0);
+    Eigen::Index i = 0;
+    for (; i + 4 <= len; i += 4) {
+      s0 += a[i * sa] * b[i];
+      s1 += a[(i + 1) * sa] * b[i + 1];
+      s2 += a[(i + 2) * sa] * b[i + 2];
+      s3 += a[(i + 3) * sa] * b[i + 3];
+    }
+    for (; i < len; ++i) s0 += a[i * sa] * b[i];
+    return (s0 + s1) + (s2 + s3);
+  }
+
   /// 1/2 x^T H x + g^T x at x_ (no temporaries)
   Scalar objective(const Problem& p) {
     const Eigen::Index n = n_;
@@ -249,20 +523,42 @@ class ActiveSetSolver {
     return st;
   }
 
-  bool valid(const Problem& p) const {
-    using std::abs;
+  static bool valid_sizes(const Problem& p) {
     const Eigen::Index n = p.H.rows();
     const Eigen::Index m = p.A.rows();
     if (p.H.cols() != n || p.g.size() != n || p.lb.size() != n || p.ub.size() != n) return false;
-    if (p.A.cols() != n || p.lA.size() != m || p.uA.size() != m) return false;
-    if (!p.H.allFinite() || !p.g.allFinite() || !p.A.allFinite()) return false;
-    Scalar hmax(0);
-    for (Eigen::Index i = 0; i < n; ++i)
-      for (Eigen::Index j = 0; j < n; ++j) hmax = std::max(hmax, Scalar(abs(p.H(i, j))));
-    const Scalar sym_tol = Scalar(1e-9) * std::max(Scalar(1), hmax);
-    for (Eigen::Index i = 0; i < n; ++i)
-      for (Eigen::Index j = 0; j < i; ++j)
-        if (abs(p.H(i, j) - p.H(j, i)) > sym_tol) return false;
+    return p.A.cols() == n && p.lA.size() == m && p.uA.size() == m;
+  }
+
+  /// Every entry finite: x * 0 is 0 for a finite x and NaN otherwise (a vectorized sum).
+  template <class D>
+  static bool all_finite(const Eigen::DenseBase<D>& x) {
+    return x.size() == 0 || (x.derived().array() * Scalar(0)).sum() == Scalar(0);
+  }
+
+  /// H bitwise equal to the stored Hc_ (which never holds NaN).
+  bool same_h(const MatNN& H) const {
+    const Eigen::Index n = H.rows();
+    if constexpr (std::is_floating_point_v<Scalar>) {
+      if (Hc_.rows() == n) return std::memcmp(Hc_.data(), H.data(), sizeof(Scalar) * std::size_t(n * n)) == 0;
+    }
+    return Hc_.topLeftCorner(n, n) == H;
+  }
+
+  /// Values of a problem with valid sizes; H (finite, symmetric) only when check_h.
+  bool valid_values(const Problem& p, bool check_h) const {
+    using std::abs;
+    const Eigen::Index n = p.H.rows();
+    const Eigen::Index m = p.A.rows();
+    if (!all_finite(p.g) || !all_finite(p.A)) return false;
+    if (check_h) {
+      if (!all_finite(p.H)) return false;
+      const Scalar hmax = n > 0 ? Scalar(p.H.cwiseAbs().maxCoeff()) : Scalar(0);
+      const Scalar sym_tol = Scalar(1e-9) * std::max(Scalar(1), hmax);
+      for (Eigen::Index i = 0; i < n; ++i)
+        for (Eigen::Index j = 0; j < i; ++j)
+          if (abs(p.H(i, j) - p.H(j, i)) > sym_tol) return false;
+    }
     const Scalar inf = std::numeric_limits<Scalar>::infinity();
     for (Eigen::Index i = 0; i < n; ++i) {
       const Scalar l = p.lb(i), u = p.ub(i);
@@ -743,6 +1039,12 @@ class ActiveSetSolver {
   VecN v_, d_, z_, r_, u_, x_, xc_, gk_, w_, bw_, e1_, dx_, du_;
   Eigen::Matrix<int, N, 1> act_id_, act_side_;
   Eigen::Matrix<bool, N, 1> act_eq_;
+  // verify_guess(): state of each variable, free variables, rows of W,
+  // Cholesky factor of H_FF, V = K^{-1} A_WF^T, Schur complement factor
+  Eigen::Matrix<int, N, 1> fix_, free_, fixed_, wrow_;
+  MatL Kf_;
+  MatNN V_, S_;
+  VecN dinv_;   // 1 / L_ii when H is diagonal
   VecM Ax_, row_norm_;
 };
 
