@@ -1,7 +1,9 @@
 // Kinematics benchmarks: J, J + J', J + J' + J'' (forward kinematics included)
 // for
 //   - a compile-time 7-DoF chain with the Panda's dimensions (SerialChain),
-//   - the Panda and the UR5 loaded from URDF (KinematicTree),
+//   - the Panda and the UR5 loaded from URDF (KinematicTree), computing every
+//     link ("tree/") or only the root path of the frame ("tree_active/",
+//     Data::set_active_frames),
 //   - random serial chains of 10, 25, 50, 100 DoF, both compile-time
 //     (SerialChain<double, Revolute x N>) and run-time (KinematicTree),
 // side by side with KDL (ChainJntToJacSolver, ChainJntToJacDotSolver) on the
@@ -267,10 +269,13 @@ State random_state(Eigen::Index n, unsigned seed) {
   return State{{random_vec(rng, n), random_vec(rng, n), random_vec(rng, n)}};
 }
 
+/// restricted: Data::set_active_frames({frame}) (only the frame's root path is computed)
 template <int Order>
-void bench_tree(benchmark::State& st, const Robot* r) {
+void bench_tree(benchmark::State& st, const Robot* r, bool restricted) {
   const Tree& t = r->tree;
   Tree::Data data(t);
+  const std::size_t frames[1] = {r->frame};
+  if (restricted) data.set_active_frames(t, frames);
   const State s = random_state(t.nv(), 1);
   std::array<Tree::Jacobian, Order + 1> out;
   for (auto& m : out) m.setZero(6, t.nv());
@@ -427,9 +432,12 @@ void register_tree_and_references(const Robot& r) {
   auto dense = std::make_shared<DenseCmtm>(path);
   cross_check(r, path, *chain, *dense);
   const std::string n = r.name;
-  benchmark::RegisterBenchmark(("tree/" + n + "/J").c_str(), bench_tree<0>, &r);
-  benchmark::RegisterBenchmark(("tree/" + n + "/J+Jdot").c_str(), bench_tree<1>, &r);
-  benchmark::RegisterBenchmark(("tree/" + n + "/J+Jdot+Jddot").c_str(), bench_tree<2>, &r);
+  benchmark::RegisterBenchmark(("tree/" + n + "/J").c_str(), bench_tree<0>, &r, false);
+  benchmark::RegisterBenchmark(("tree/" + n + "/J+Jdot").c_str(), bench_tree<1>, &r, false);
+  benchmark::RegisterBenchmark(("tree/" + n + "/J+Jdot+Jddot").c_str(), bench_tree<2>, &r, false);
+  benchmark::RegisterBenchmark(("tree_active/" + n + "/J").c_str(), bench_tree<0>, &r, true);
+  benchmark::RegisterBenchmark(("tree_active/" + n + "/J+Jdot").c_str(), bench_tree<1>, &r, true);
+  benchmark::RegisterBenchmark(("tree_active/" + n + "/J+Jdot+Jddot").c_str(), bench_tree<2>, &r, true);
   benchmark::RegisterBenchmark(("kdl/" + n + "/J").c_str(), bench_kdl_jac, chain);
   benchmark::RegisterBenchmark(("kdl/" + n + "/Jdot").c_str(), bench_kdl_jacdot, chain);
   benchmark::RegisterBenchmark(("dense_cmtm/" + n + "/J+Jdot+Jddot").c_str(), bench_dense, dense, r.tree.nv());

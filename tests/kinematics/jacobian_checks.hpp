@@ -115,6 +115,9 @@ using Mixed = SerialChain<double, RevoluteX, Revolute, PrismaticY, Fixed, Revolu
 Mixed random_mixed_chain(Rng& rng) {
   Mixed::Placements pl;
   for (auto& p : pl) p = random_transform(rng);
+  pl[2].R = quarter_turns(rng);   // the signed-permutation and identity fast paths
+  pl[4].R = quarter_turns(rng);
+  pl[5].R.setIdentity();
   Mixed::JointTuple joints;
   std::get<1>(joints).axis = random_unit(rng) * 1.7;   // normalized by the constructor
   std::get<5>(joints).axis = random_unit(rng);

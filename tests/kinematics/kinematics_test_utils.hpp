@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <limits>
 #include <random>
 #include <vector>
 
@@ -37,9 +38,19 @@ inline Transform<double> random_transform(Rng& rng, double scale = 0.6) {
   return Transform<double>{random_rotation(rng), random_vector(rng, scale)};
 }
 
+/// A random rotation by multiples of 90 degrees about x, y and z, as a URDF
+/// rpy gives it (entries like 6e-17 where 0 is meant).
+inline Eigen::Matrix3d quarter_turns(Rng& rng) {
+  const double h = 1.57079632679489661923;
+  const auto turns = [&] { return h * std::uniform_int_distribution<int>(-2, 2)(rng); };
+  return exp_so3(Eigen::Vector3d(turns(), 0, 0)) * exp_so3(Eigen::Vector3d(0, turns(), 0)) *
+         exp_so3(Eigen::Vector3d(0, 0, turns()));
+}
+
 /// Random tree with n links: random parents (several branches), mixed joint
-/// types, axis-aligned and general axes, non-unit axes, and (optionally) mimic
-/// joints. Joints are added in a random order to exercise the topological sort.
+/// types, axis-aligned (+-e_k) and general axes, non-unit axes, placements
+/// rotated by multiples of 90 degrees, by nothing or at random, chains of
+/// fixed joints, and (optionally) mimic joints. Joints are added in a random order to exercise the topological sort.
 inline KinematicTree<double> random_tree(Rng& rng, int n_links, bool with_mimic) {
   KinematicTree<double> tree;
   for (int l = 0; l < n_links; ++l) tree.add_link("link" + std::to_string(l));
@@ -53,12 +64,23 @@ inline KinematicTree<double> random_tree(Rng& rng, int n_links, bool with_mimic)
     TreeJoint<double> j;
     j.name = "j" + std::to_string(l);
     const int kind = std::uniform_int_distribution<int>(0, 9)(rng);
-    j.type = kind < 6 ? JointType::revolute : kind < 9 ? JointType::prismatic : JointType::fixed;
-    const int ax = std::uniform_int_distribution<int>(0, 3)(rng);
-    j.axis = ax < 3 ? Eigen::Vector3d::Unit(ax) : Eigen::Vector3d(random_unit(rng) * uniform(rng, 0.5, 2.0));
+    j.type = kind < 5 ? JointType::revolute : kind < 8 ? JointType::prismatic : JointType::fixed;
+    // +-e_k axes (the structured fast path, also non-unit), and general axes
+    const int ax = std::uniform_int_distribution<int>(0, 6)(rng);
+    j.axis = ax < 3   ? Eigen::Vector3d::Unit(ax)
+             : ax < 6 ? Eigen::Vector3d(-1.7 * Eigen::Vector3d::Unit(ax - 3))
+                      : Eigen::Vector3d(random_unit(rng) * uniform(rng, 0.5, 2.0));
     j.parent_link = static_cast<std::size_t>(parent[static_cast<std::size_t>(l)]);
     j.child_link = static_cast<std::size_t>(l);
     j.placement = random_transform(rng);
+    // rotations by multiples of 90 degrees (URDF rpy="1.5708 0 0": the signed
+    // permutation fast path; exp_so3 leaves 6e-17 where 0 is meant) and the identity
+    const int rot = std::uniform_int_distribution<int>(0, 5)(rng);
+    if (rot < 2) {
+      j.placement.R = quarter_turns(rng);
+    } else if (rot == 2) {
+      j.placement.R.setIdentity();
+    }
     if (with_mimic && j.type != JointType::fixed && !movable.empty() && uniform(rng, 0, 1) < 0.3) {
       const std::size_t m = movable[std::uniform_int_distribution<std::size_t>(0, movable.size() - 1)(rng)];
       j.mimic = MimicCoupling<double>{m, uniform(rng, -2, 2), uniform(rng, -0.5, 0.5)};
@@ -133,6 +155,7 @@ inline std::vector<Eigen::VectorXd> random_derivatives(Rng& rng, Eigen::Index nv
 /// max |a - b| / max(1, max |b|)
 template <class A, class B>
 double rel_err(const A& a, const B& b) {
+  if (b.size() == 0) return a.size() == 0 ? 0.0 : std::numeric_limits<double>::infinity();   // a tree of fixed joints only
   const double scale = std::max(1.0, b.cwiseAbs().maxCoeff());
   return (a - b).cwiseAbs().maxCoeff() / scale;
 }

@@ -4,6 +4,7 @@ kinematics_tests = {
   'kinematics_jacobians_chain': ['test_jacobians_chain.cpp'],
   'kinematics_jacobians_tree': ['test_jacobians_tree.cpp'],
   'kinematics_tree': ['test_tree.cpp'],
+  'kinematics_fast_paths': ['test_fast_paths.cpp'],
   'kinematics_no_malloc': ['test_no_malloc.cpp'],
   'kinematics_odr': ['test_odr_a.cpp', 'test_odr_b.cpp'],
 }

@@ -125,5 +125,24 @@ struct RuntimePrismatic {
   Vector3<S> world_axis(const Matrix3<S>& M) const { return M * (*axis); }
 };
 
+/// Run-time joint of KinematicTree whose axis is +-e_Axis (URDF `axis xyz="0 0 1"`,
+/// the common case): the structured rotation of RevoluteAxis, with
+/// Rot(-e, q) = Rot(e, -q). `sign` is +1 or -1.
+template <int Axis, class S>
+struct AlignedRevolute {
+  static constexpr JointType type = JointType::revolute;
+  S sign;
+  Vector3<S> world_axis(const Matrix3<S>& M) const { return sign * M.col(Axis); }
+  void rotate(const Matrix3<S>& M, const S& c, const S& s, Matrix3<S>& out) const {
+    RevoluteAxis<Axis>{}.rotate(M, c, S(sign * s), out);
+  }
+};
+template <int Axis, class S>
+struct AlignedPrismatic {
+  static constexpr JointType type = JointType::prismatic;
+  S sign;
+  Vector3<S> world_axis(const Matrix3<S>& M) const { return sign * M.col(Axis); }
+};
+
 }  // namespace detail
 }  // namespace predik

@@ -19,6 +19,7 @@
 #include <cstddef>
 #include <limits>
 #include <optional>
+#include <span>
 #include <stdexcept>
 #include <string>
 #include <string_view>
@@ -197,9 +198,55 @@ class KinematicTree {
     parent_link_of_.assign(links_.size(), -1);
     for (std::size_t l = 1; l < links_.size(); ++l)
       parent_link_of_[l] = static_cast<int>(joints_[static_cast<std::size_t>(links_[l].parent_joint)].parent_link);
-    identity_rotation_.assign(joints_.size(), 0);
-    for (std::size_t i = 0; i < joints_.size(); ++i)
-      identity_rotation_[i] = detail::is_identity_rotation(joints_[i].placement.R) ? 1 : 0;
+    rotation_.assign(joints_.size(), detail::RotationPattern{});
+    aligned_axis_.assign(joints_.size(), -1);
+    for (std::size_t i = 0; i < joints_.size(); ++i) {
+      rotation_[i] = detail::classify_rotation(joints_[i].placement.R);
+      aligned_axis_[i] = aligned_axis(joints_[i].axis);
+    }
+    // anchors: every link is either moved by its own joint (its anchor is
+    // itself) or rigidly attached to the nearest such ancestor (or the root)
+    // by a composed offset; moving joints are placed relative to the anchor
+    // of their parent link, so chains of fixed joints cost one offset step,
+    // and only for the frames that are asked for
+    anchor_.assign(links_.size(), 0);
+    anchor_offset_.assign(links_.size(), Transform<Scalar>::Identity());
+    anchor_rotation_.assign(links_.size(), detail::RotationPattern{});
+    joint_anchor_placement_.assign(joints_.size(), Transform<Scalar>::Identity());
+    joint_anchor_rotation_.assign(joints_.size(), detail::RotationPattern{});
+    moving_joints_.clear();
+    attached_links_.clear();
+    for (const std::size_t j : topo_) {
+      const auto& jt = joints_[j];
+      const std::size_t P = jt.parent_link, C = jt.child_link;
+      if (jt.type == JointType::fixed) {
+        anchor_[C] = anchor_[P];
+        anchor_offset_[C] = anchor_offset_[P] * jt.placement;
+        anchor_rotation_[C] = detail::classify_rotation(anchor_offset_[C].R);
+        attached_links_.push_back(C);
+      } else {
+        anchor_[C] = C;
+        joint_anchor_placement_[j] = anchor_offset_[P] * jt.placement;
+        joint_anchor_rotation_[j] = detail::classify_rotation(joint_anchor_placement_[j].R);
+        moving_joints_.push_back(j);
+      }
+    }
+    // support of each link: the moving joints on its root path, those that
+    // are not mimic joints first (frame_jacobians assigns their columns, then
+    // adds the mimic ones)
+    support_offset_.assign(links_.size() + 1, 0);
+    support_.clear();
+    for (std::size_t l = 0; l < links_.size(); ++l) {
+      support_offset_[l] = support_.size();
+      for (int pass = 0; pass < 2; ++pass)
+        for (int jl = links_[l].parent_joint; jl >= 0;
+             jl = links_[joints_[static_cast<std::size_t>(jl)].parent_link].parent_joint) {
+          const auto& jt = joints_[static_cast<std::size_t>(jl)];
+          if (jt.type != JointType::fixed && jt.mimic.has_value() == (pass == 1))
+            support_.push_back(static_cast<std::size_t>(jl));
+        }
+    }
+    support_offset_[links_.size()] = support_.size();
     depth_max_ = 0;
     for (std::size_t l = 0; l < links_.size(); ++l) {
       std::size_t d = 0;
@@ -219,9 +266,31 @@ class KinematicTree {
   /// Parent link of link l, -1 for the root.
   int parent_link(std::size_t link) const { return parent_link_of_[link]; }
   /// joints()[j].placement.R is exactly the identity (used to skip a product).
-  bool identity_rotation(std::size_t joint) const { return identity_rotation_[joint] != 0; }
+  /// How a joint placement's rotation is applied (identity, signed permutation or general).
+  const detail::RotationPattern& rotation_pattern(std::size_t joint) const { return rotation_[joint]; }
+  /// k in 0..2 when the joint axis is +-e_k (then the structured rotation is
+  /// used; the sign is axis[k]), -1 for a general axis.
+  int aligned_axis_index(std::size_t joint) const { return aligned_axis_[joint]; }
   /// Largest number of joints between the root and a link.
   std::size_t max_depth() const { return depth_max_; }
+  /// The link whose motion carries `link`: itself if its parent joint moves,
+  /// else the nearest such ancestor (or the root).
+  std::size_t anchor(std::size_t link) const { return anchor_[link]; }
+  /// anchor_T_link (identity for a moving link) and how its rotation is applied.
+  const Transform<Scalar>& anchor_offset(std::size_t link) const { return anchor_offset_[link]; }
+  const detail::RotationPattern& anchor_rotation(std::size_t link) const { return anchor_rotation_[link]; }
+  /// A moving joint's placement relative to the anchor of its parent link.
+  const Transform<Scalar>& anchor_placement(std::size_t joint) const { return joint_anchor_placement_[joint]; }
+  const detail::RotationPattern& anchor_placement_rotation(std::size_t joint) const {
+    return joint_anchor_rotation_[joint];
+  }
+  /// Moving joints, parents first; links attached by fixed joints, parents first.
+  const std::vector<std::size_t>& moving_joints() const { return moving_joints_; }
+  const std::vector<std::size_t>& attached_links() const { return attached_links_; }
+  /// The moving joints whose coordinates move `link` (non-mimic ones first).
+  std::span<const std::size_t> support(std::size_t link) const {
+    return {support_.data() + support_offset_[link], support_offset_[link + 1] - support_offset_[link]};
+  }
 
   Eigen::Index nv() const { return nv_; }
   std::size_t num_frames() const { return links_.size(); }
@@ -277,6 +346,25 @@ class KinematicTree {
   template <class S>
   static bool finite(const S& x) { return std::isfinite(as_double(x)); }
 
+  /// k when the unit axis a is +-e_k within 1e-14 (double and float only: a
+  /// Jet axis keeps its derivative parts on the general path); the axis is
+  /// then snapped to exactly +-e_k.
+  static signed char aligned_axis(Vector3& a) {
+    if constexpr (std::is_arithmetic_v<Scalar>) {
+      for (int k = 0; k < 3; ++k) {
+        const int i = (k + 1) % 3, j = (k + 2) % 3;
+        if (std::abs(std::abs(double(a[k])) - 1.0) <= 1e-14 && std::abs(double(a[i])) <= 1e-14 &&
+            std::abs(double(a[j])) <= 1e-14) {
+          const Scalar sign = a[k] < Scalar(0) ? Scalar(-1) : Scalar(1);
+          a.setZero();
+          a[k] = sign;
+          return static_cast<signed char>(k);
+        }
+      }
+    }
+    return -1;
+  }
+
   template <class F>
   VectorX per_coordinate(F f) const {
     VectorX v(nv_);
@@ -290,7 +378,17 @@ class KinematicTree {
   std::vector<std::size_t> topo_;
   std::vector<int> coord_of_joint_;
   std::vector<int> parent_link_of_;
-  std::vector<char> identity_rotation_;
+  std::vector<detail::RotationPattern> rotation_;
+  std::vector<signed char> aligned_axis_;
+  std::vector<std::size_t> support_;
+  std::vector<std::size_t> support_offset_;
+  std::vector<std::size_t> anchor_;
+  std::vector<Transform<Scalar>> anchor_offset_;
+  std::vector<detail::RotationPattern> anchor_rotation_;
+  std::vector<Transform<Scalar>> joint_anchor_placement_;
+  std::vector<detail::RotationPattern> joint_anchor_rotation_;
+  std::vector<std::size_t> moving_joints_;
+  std::vector<std::size_t> attached_links_;
   std::size_t depth_max_ = 0;
   Eigen::Index nv_ = 0;
   bool finalized_ = false;
@@ -311,6 +409,50 @@ struct KinematicTreeData {
   std::vector<AxisDerivatives<Scalar>> axis;     ///< per joint, world axis derivatives
   std::array<VectorX, kMaxDerivativeOrder + 1> qd;   ///< last q, dq, ... given to forward_kinematics
   int order = -1;                                ///< derivative order of the last forward_kinematics
+
+  /// Restricts forward_kinematics to the links that move `frames` (their root
+  /// paths): a controller that needs one or two frames of a large tree (a
+  /// hand, not the fingers; an arm of a humanoid) skips the rest. The other
+  /// frames are then not computed, and asking for them throws. Allocates;
+  /// call it once, outside the control loop.
+  void set_active_frames(const KinematicTree<Scalar>& model, std::span<const std::size_t> frames) {
+    if (link.size() != model.links().size()) throw std::invalid_argument("set_active_frames: Data of another model");
+    for (const std::size_t f : frames)
+      if (f >= model.links().size())
+        throw std::invalid_argument("set_active_frames: frame index " + std::to_string(f) + " out of range (" +
+                                    std::to_string(model.links().size()) + " frames)");
+    // the requested frames, and the moving links their anchors hang from
+    std::vector<char> moving(model.links().size(), 0);
+    for (const std::size_t f : frames)
+      for (int l = static_cast<int>(model.anchor(f)); l > 0; l = model.parent_link(static_cast<std::size_t>(l)))
+        if (model.anchor(static_cast<std::size_t>(l)) == static_cast<std::size_t>(l)) moving[static_cast<std::size_t>(l)] = 1;
+    active_joints.clear();
+    for (const std::size_t j : model.moving_joints())
+      if (moving[model.joints()[j].child_link]) active_joints.push_back(j);
+    active_attached.clear();
+    moving[0] = 1;
+    for (const std::size_t f : frames)
+      if (!moving[f]) {   // a rigidly attached frame
+        moving[f] = 1;
+        active_attached.push_back(f);
+      }
+    active_link = std::move(moving);
+    restricted = true;
+  }
+  /// Back to computing every frame.
+  void clear_active_frames() {
+    restricted = false;
+    active_joints.clear();
+    active_attached.clear();
+    active_link.clear();
+  }
+  /// Whether forward_kinematics computes `frame`.
+  bool is_active(std::size_t frame) const { return !restricted || (frame < active_link.size() && active_link[frame]); }
+
+  bool restricted = false;                 ///< set_active_frames in effect
+  std::vector<std::size_t> active_joints;  ///< moving joints computed when restricted (parents first)
+  std::vector<std::size_t> active_attached;  ///< rigidly attached links computed when restricted
+  std::vector<char> active_link;           ///< per link, computed when restricted
 };
 
 namespace detail {
@@ -319,34 +461,41 @@ template <int K, class Scalar>
 inline void tree_fk(const KinematicTree<Scalar>& model, KinematicTreeData<Scalar>& data) {
   const auto& joints = model.joints();
   data.link[0].set_identity();
-  for (const std::size_t j : model.topological_order()) {
+  for (const std::size_t j : data.restricted ? data.active_joints : model.moving_joints()) {
     const TreeJoint<Scalar>& jt = joints[j];
     Scalar qd[K + 1];
     const int c = model.driving_coordinate(j);
-    if (c >= 0) {
-      if (jt.mimic) {
-        for (int k = 0; k <= K; ++k) qd[k] = jt.mimic->multiplier * data.qd[static_cast<std::size_t>(k)][c];
-        qd[0] += jt.mimic->offset;
-      } else {
-        for (int k = 0; k <= K; ++k) qd[k] = data.qd[static_cast<std::size_t>(k)][c];
+    if (jt.mimic) {
+      for (int k = 0; k <= K; ++k) qd[k] = jt.mimic->multiplier * data.qd[static_cast<std::size_t>(k)][c];
+      qd[0] += jt.mimic->offset;
+    } else {
+      for (int k = 0; k <= K; ++k) qd[k] = data.qd[static_cast<std::size_t>(k)][c];
+    }
+    const FrameState<Scalar>& parent = data.link[model.anchor(jt.parent_link)];
+    FrameState<Scalar>& child = data.link[jt.child_link];
+    const Transform<Scalar>& placement = model.anchor_placement(j);
+    const RotationPattern& rot = model.anchor_placement_rotation(j);
+    AxisDerivatives<Scalar>& z = data.axis[j];
+    const int a = model.aligned_axis_index(j);
+    const Scalar sign = a >= 0 ? jt.axis[a] : Scalar(1);
+    if (jt.type == JointType::revolute) {
+      switch (a) {
+        case 0: joint_step<K>(AlignedRevolute<0, Scalar>{sign}, placement, rot, qd, parent, child, z); break;
+        case 1: joint_step<K>(AlignedRevolute<1, Scalar>{sign}, placement, rot, qd, parent, child, z); break;
+        case 2: joint_step<K>(AlignedRevolute<2, Scalar>{sign}, placement, rot, qd, parent, child, z); break;
+        default: joint_step<K>(RuntimeRevolute<Scalar>{&jt.axis}, placement, rot, qd, parent, child, z); break;
       }
     } else {
-      for (int k = 0; k <= K; ++k) qd[k] = Scalar(0);
-    }
-    const FrameState<Scalar>& parent = data.link[jt.parent_link];
-    FrameState<Scalar>& child = data.link[jt.child_link];
-    switch (jt.type) {
-      case JointType::revolute:
-        joint_step<K>(RuntimeRevolute<Scalar>{&jt.axis}, jt.placement, model.identity_rotation(j), qd, parent, child, data.axis[j]);
-        break;
-      case JointType::prismatic:
-        joint_step<K>(RuntimePrismatic<Scalar>{&jt.axis}, jt.placement, model.identity_rotation(j), qd, parent, child, data.axis[j]);
-        break;
-      case JointType::fixed:
-        joint_step<K>(Fixed{}, jt.placement, model.identity_rotation(j), qd, parent, child, data.axis[j]);
-        break;
+      switch (a) {
+        case 0: joint_step<K>(AlignedPrismatic<0, Scalar>{sign}, placement, rot, qd, parent, child, z); break;
+        case 1: joint_step<K>(AlignedPrismatic<1, Scalar>{sign}, placement, rot, qd, parent, child, z); break;
+        case 2: joint_step<K>(AlignedPrismatic<2, Scalar>{sign}, placement, rot, qd, parent, child, z); break;
+        default: joint_step<K>(RuntimePrismatic<Scalar>{&jt.axis}, placement, rot, qd, parent, child, z); break;
+      }
     }
   }
+  for (const std::size_t l : data.restricted ? data.active_attached : model.attached_links())
+    offset_step<K>(model.anchor_offset(l), model.anchor_rotation(l), data.link[model.anchor(l)], data.link[l]);
   data.order = K;
 }
 
@@ -354,6 +503,13 @@ template <class Scalar>
 inline void tree_check(const KinematicTree<Scalar>& model, const KinematicTreeData<Scalar>& data) {
   if (data.link.size() != model.links().size() || data.axis.size() != model.joints().size())
     throw std::invalid_argument("KinematicTree::Data was not built for this model");
+}
+
+template <class Scalar>
+inline void tree_check_active(const KinematicTree<Scalar>& model, const KinematicTreeData<Scalar>& data, std::size_t frame) {
+  if (!data.is_active(frame))
+    throw std::invalid_argument("frame '" + model.links()[frame].name +
+                                "' is not among the active frames of this Data (set_active_frames)");
 }
 
 template <class Scalar, class V>
@@ -403,24 +559,29 @@ void frame_jacobians(const KinematicTree<Scalar>& model, const KinematicTreeData
   if (frame >= model.links().size())
     throw std::invalid_argument("frame index " + std::to_string(frame) + " out of range (" +
                                 std::to_string(model.links().size()) + " frames)");
+  detail::tree_check_active(model, data, frame);
   for (auto& m : out) {
     if (m.cols() != model.nv()) m.resize(6, model.nv());
     m.setZero();
   }
   const FrameState<Scalar>& f = data.link[frame];
   const auto& joints = model.joints();
-  const auto& links = model.links();
-  for (int j = links[frame].parent_joint; j >= 0; j = links[joints[static_cast<std::size_t>(j)].parent_link].parent_joint) {
-    const std::size_t ju = static_cast<std::size_t>(j);
+  for (const std::size_t ju : model.support(frame)) {   // non-mimic joints first: assigned, then mimic ones added
     const TreeJoint<Scalar>& jt = joints[ju];
     const int c = model.driving_coordinate(ju);
-    if (c < 0) continue;
-    const Scalar factor = jt.mimic ? jt.mimic->multiplier : Scalar(1);
     const FrameState<Scalar>& js = data.link[jt.child_link];
-    if (jt.type == JointType::revolute)
-      detail::jacobian_column<Order, true, JointType::revolute>(data.axis[ju], js, f, factor, out, c);
-    else
-      detail::jacobian_column<Order, true, JointType::prismatic>(data.axis[ju], js, f, factor, out, c);
+    if (!jt.mimic) {
+      if (jt.type == JointType::revolute)
+        detail::jacobian_column<Order, false, JointType::revolute>(data.axis[ju], js, f, Scalar(1), out, c);
+      else
+        detail::jacobian_column<Order, false, JointType::prismatic>(data.axis[ju], js, f, Scalar(1), out, c);
+    } else {
+      const Scalar factor = jt.mimic->multiplier;
+      if (jt.type == JointType::revolute)
+        detail::jacobian_column<Order, true, JointType::revolute>(data.axis[ju], js, f, factor, out, c);
+      else
+        detail::jacobian_column<Order, true, JointType::prismatic>(data.axis[ju], js, f, factor, out, c);
+    }
   }
 }
 
@@ -430,6 +591,7 @@ const Transform<Scalar>& frame_placement(const KinematicTree<Scalar>& model, con
                                          std::size_t frame) {
   if (frame >= model.links().size() || frame >= data.link.size())
     throw std::invalid_argument("frame index " + std::to_string(frame) + " out of range");
+  detail::tree_check_active(model, data, frame);
   return data.link[frame].pose;
 }
 
@@ -439,6 +601,7 @@ const FrameState<Scalar>& frame_state(const KinematicTree<Scalar>& model, const 
                                       std::size_t frame) {
   if (frame >= model.links().size() || frame >= data.link.size())
     throw std::invalid_argument("frame index " + std::to_string(frame) + " out of range");
+  detail::tree_check_active(model, data, frame);
   return data.link[frame];
 }
 

@@ -78,7 +78,7 @@ class SerialChain {
       }
     }
     normalize_axes(std::make_index_sequence<num_joints>{});
-    for (std::size_t i = 0; i < num_joints; ++i) identity_rotation_[i] = detail::is_identity_rotation(placement_[i].R);
+    for (std::size_t i = 0; i < num_joints; ++i) rotation_[i] = detail::classify_rotation(placement_[i].R);
     frame_name_[0] = "base";
     for (std::size_t i = 1; i <= num_joints; ++i) frame_name_[i] = "link" + std::to_string(i);
     const Scalar inf = Scalar(std::numeric_limits<double>::infinity());
@@ -99,7 +99,7 @@ class SerialChain {
                                   " extra frames");
     for (std::size_t f = 0; f < num_frames(); ++f)
       if (frame_name(f) == name) throw std::invalid_argument("add_frame: duplicate frame name '" + name + "'");
-    extra_[num_extra_] = ExtraFrame{std::move(name), parent_joint_index, placement};
+    extra_[num_extra_] = ExtraFrame{std::move(name), parent_joint_index, placement, detail::classify_rotation(placement.R)};
     return num_joints + 1 + num_extra_++;
   }
 
@@ -147,8 +147,8 @@ class SerialChain {
   void set_acceleration_limit(const Vector& a) { acceleration_ = checked_positive(a, "set_acceleration_limit"); }
 
   const Placements& placements() const { return placement_; }
-  /// placements()[i].R is exactly the identity (used to skip a product).
-  bool identity_rotation(std::size_t i) const { return identity_rotation_[i]; }
+  /// How placements()[i].R is applied (identity, signed permutation or general).
+  const detail::RotationPattern& rotation_pattern(std::size_t i) const { return rotation_[i]; }
   const JointTuple& joints() const { return joints_; }
   /// joint_T_frame of an extra frame (identity for base and link frames).
   Transform<Scalar> frame_offset(FrameIndex f) const {
@@ -181,6 +181,7 @@ class SerialChain {
     std::string name;
     std::size_t joint = 0;
     Transform<Scalar> offset;
+    detail::RotationPattern rotation{};
   };
   std::size_t num_extra_frames() const { return num_extra_; }
   const ExtraFrame& extra_frame(std::size_t e) const { return extra_[e]; }
@@ -207,7 +208,7 @@ class SerialChain {
   }
 
   Placements placement_;
-  std::array<bool, num_joints> identity_rotation_{};
+  std::array<detail::RotationPattern, num_joints> rotation_{};
   JointTuple joints_;
   std::array<std::string, num_joints> joint_name_;
   std::array<std::string, num_joints + 1> frame_name_;
@@ -232,13 +233,13 @@ inline void serial_fk(const SerialChain<Scalar, Joints...>& model, typename Seri
     } else {
       for (int k = 0; k <= K; ++k) qd[k] = Scalar(0);
     }
-    joint_step<K>(std::get<i>(model.joints()), model.placements()[i], model.identity_rotation(i), qd, data.link[i],
+    joint_step<K>(std::get<i>(model.joints()), model.placements()[i], model.rotation_pattern(i), qd, data.link[i],
                   data.link[i + 1], data.axis[i]);
   };
   (step(std::integral_constant<std::size_t, I>{}), ...);
   for (std::size_t e = 0; e < model.num_extra_frames(); ++e) {
     const auto& f = model.extra_frame(e);
-    offset_step<K>(f.offset, data.link[f.joint + 1], data.extra[e]);
+    offset_step<K>(f.offset, f.rotation, data.link[f.joint + 1], data.extra[e]);
   }
   data.order = K;
 }
