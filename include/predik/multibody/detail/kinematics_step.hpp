@@ -143,22 +143,27 @@ PREDIK_ALWAYS_INLINE Vector3<S> mul(const Matrix3<S>& R, const Vector3<S>& v) {
   return Vector3<S>(R(0, 0) * v[0] + R(0, 1) * v[1] + R(0, 2) * v[2], R(1, 0) * v[0] + R(1, 1) * v[1] + R(1, 2) * v[2],
                     R(2, 0) * v[0] + R(2, 1) * v[1] + R(2, 2) * v[2]);
 }
+/// The Leibniz rule for a cross product: (a x b)^{(m)} = sum_i binom(m, i) a^{(i)} x b^{(m-i)}.
+template <class S, std::size_t NA, std::size_t NB>
+PREDIK_ALWAYS_INLINE Vector3<S> leibniz_cross(const std::array<Vector3<S>, NA>& a, const std::array<Vector3<S>, NB>& b,
+                                              std::size_t m) {
+  Vector3<S> acc = cross(a[0], b[m]);
+  for (std::size_t i = 1; i <= m; ++i) {
+    const int c = kBinom.c[m][i];
+    if (c == 1)
+      add_cross(acc, a[i], b[m - i]);
+    else
+      add_cross(acc, S(c), a[i], b[m - i]);
+  }
+  return acc;
+}
+
 /// Fills x[1..K] for a vector x[0] fixed in a frame whose world angular
-/// velocity derivatives are w[0..K-1].
+/// velocity derivatives are w[0..K-1]: x^{(m+1)} = (w x x)^{(m)}.
 template <int K, class S, std::size_t NW, std::size_t NX>
 PREDIK_ALWAYS_INLINE void rotating_derivatives(const std::array<Vector3<S>, NW>& w, std::array<Vector3<S>, NX>& x) {
   static_assert(K <= static_cast<int>(NW) && K < static_cast<int>(NX));
-  for (std::size_t m = 0; m < static_cast<std::size_t>(K); ++m) {
-    Vector3<S> acc = cross(w[0], x[m]);
-    for (std::size_t i = 1; i <= m; ++i) {
-      const int b = kBinom.c[m][i];
-      if (b == 1)
-        add_cross(acc, w[i], x[m - i]);
-      else
-        add_cross(acc, S(b), w[i], x[m - i]);
-    }
-    x[m + 1] = acc;
-  }
+  for (std::size_t m = 0; m < static_cast<std::size_t>(K); ++m) x[m + 1] = leibniz_cross(w, x, m);
 }
 
 /// Child frame motion from the parent's, for one joint, derivatives up to K.
@@ -242,14 +247,7 @@ PREDIK_ALWAYS_INLINE void jacobian_column(const AxisDerivatives<S>& z, const Fra
     r[0] = frame.pose.p - joint.pose.p;
     for (int k = 1; k <= Order; ++k) r[k] = frame.dp[k - 1] - joint.dp[k - 1];
     for (std::size_t k = 0; k <= static_cast<std::size_t>(Order); ++k) {
-      Vector3<S> lin = cross(z[0], r[k]);
-      for (std::size_t i = 1; i <= k; ++i) {
-        const int b = kBinom.c[k][i];
-        if (b == 1)
-          add_cross(lin, z[i], r[k - i]);
-        else
-          add_cross(lin, S(b), z[i], r[k - i]);
-      }
+      const Vector3<S> lin = leibniz_cross(z, r, k);
       auto c = out[k].col(col);
       if constexpr (Accumulate) {
         c.template head<3>() += factor * z[k];
