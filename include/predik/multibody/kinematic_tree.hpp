@@ -198,12 +198,8 @@ class KinematicTree {
     parent_link_of_.assign(links_.size(), -1);
     for (std::size_t l = 1; l < links_.size(); ++l)
       parent_link_of_[l] = static_cast<int>(joints_[static_cast<std::size_t>(links_[l].parent_joint)].parent_link);
-    rotation_.assign(joints_.size(), detail::RotationPattern{});
     aligned_axis_.assign(joints_.size(), -1);
-    for (std::size_t i = 0; i < joints_.size(); ++i) {
-      rotation_[i] = detail::classify_rotation(joints_[i].placement.R);
-      aligned_axis_[i] = aligned_axis(joints_[i].axis);
-    }
+    for (std::size_t i = 0; i < joints_.size(); ++i) aligned_axis_[i] = aligned_axis(joints_[i].axis);
     // anchors: every link is either moved by its own joint (its anchor is
     // itself) or rigidly attached to the nearest such ancestor (or the root)
     // by a composed offset; moving joints are placed relative to the anchor
@@ -266,8 +262,6 @@ class KinematicTree {
   /// Parent link of link l, -1 for the root.
   int parent_link(std::size_t link) const { return parent_link_of_[link]; }
   /// joints()[j].placement.R is exactly the identity (used to skip a product).
-  /// How a joint placement's rotation is applied (identity, signed permutation or general).
-  const detail::RotationPattern& rotation_pattern(std::size_t joint) const { return rotation_[joint]; }
   /// k in 0..2 when the joint axis is +-e_k (then the structured rotation is
   /// used; the sign is axis[k]), -1 for a general axis.
   int aligned_axis_index(std::size_t joint) const { return aligned_axis_[joint]; }
@@ -378,7 +372,6 @@ class KinematicTree {
   std::vector<std::size_t> topo_;
   std::vector<int> coord_of_joint_;
   std::vector<int> parent_link_of_;
-  std::vector<detail::RotationPattern> rotation_;
   std::vector<signed char> aligned_axis_;
   std::vector<std::size_t> support_;
   std::vector<std::size_t> support_offset_;
