@@ -3,11 +3,14 @@
 // column permutation against the 3x3 product, axis-aligned tree joints
 // against the general Rodrigues path, anchored (collapsed) fixed joints and
 // restricted forward kinematics (set_active_frames) against the full pass.
+#include <bit>
 #include <doctest/doctest.h>
 
 #include <cmath>
 #include <limits>
+#include <cstdint>
 #include <random>
+#include <vector>
 
 #include <ceres/jet.h>
 
@@ -76,6 +79,34 @@ TEST_CASE("sincos: within 4e-16 of libm on a million seeded angles, libm beyond 
     detail::sincos(x, s, c);
     CHECK(std::isnan(s));
     CHECK(std::isnan(c));
+  }
+}
+
+TEST_CASE("sincos_block: the same bits as sincos lane by lane, out-of-range lanes through libm") {
+  std::mt19937_64 rng(77);
+  std::uniform_real_distribution<double> u(-50.0, 50.0);
+  for (std::size_t n : {std::size_t(1), std::size_t(3), std::size_t(4), std::size_t(7), std::size_t(8), std::size_t(33)}) {
+    CAPTURE(n);
+    std::vector<double> x(n), s(n), c(n);
+    for (auto& v : x) v = u(rng);
+    if (n >= 7) {   // lanes the branch-free core cannot take, among ordinary ones
+      x[1] = std::numeric_limits<double>::quiet_NaN();
+      x[3] = 3e7;
+      x[5] = -std::numeric_limits<double>::infinity();
+    }
+    detail::sincos_block(x.data(), s.data(), c.data(), n);
+    for (std::size_t l = 0; l < n; ++l) {
+      CAPTURE(x[l]);
+      double sr = 0, cr = 0;
+      detail::sincos(x[l], sr, cr);
+      if (std::isnan(sr)) {
+        CHECK(std::isnan(s[l]));
+        CHECK(std::isnan(c[l]));
+      } else {
+        CHECK(std::bit_cast<std::uint64_t>(s[l]) == std::bit_cast<std::uint64_t>(sr));
+        CHECK(std::bit_cast<std::uint64_t>(c[l]) == std::bit_cast<std::uint64_t>(cr));
+      }
+    }
   }
 }
 

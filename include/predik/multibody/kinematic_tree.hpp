@@ -30,6 +30,7 @@
 #include <Eigen/Core>
 
 #include "predik/multibody/detail/kinematics_step.hpp"
+#include "predik/multibody/detail/simd_kinematics.hpp"
 #include "predik/multibody/frame_state.hpp"
 #include "predik/multibody/joints.hpp"
 #include "predik/spatial/transform.hpp"
@@ -397,6 +398,14 @@ struct KinematicTreeData {
       : link(model.links().size()), axis(model.joints().size()) {
     if (!model.finalized()) throw std::invalid_argument("KinematicTree::Data: the model is not finalized");
     for (auto& v : qd) v = VectorX::Zero(model.nv());
+    if constexpr (std::is_same_v<Scalar, double>) {
+      const std::size_t nj = model.joints().size();
+      simd.z.resize(nj);
+      simd.p.resize(nj);
+      simd.angle.assign(detail::padded_lanes(nj), 0.0);
+      simd.sin.assign(detail::padded_lanes(nj), 0.0);
+      simd.cos.assign(detail::padded_lanes(nj), 0.0);
+    }
   }
   std::vector<FrameState<Scalar>> link;          ///< per link (= frame), world motion
   std::vector<AxisDerivatives<Scalar>> axis;     ///< per joint, world axis derivatives
@@ -442,6 +451,16 @@ struct KinematicTreeData {
   /// Whether forward_kinematics computes `frame`.
   bool is_active(std::size_t frame) const { return !restricted || (frame < active_link.size() && active_link[frame]); }
 
+  /// State of the vector path (detail/simd_kinematics.hpp, double only):
+  /// per joint, its axis derivatives and its origin's position derivatives;
+  /// the angles of the joints computed, in their order, with sin and cos.
+  struct Slots {
+    std::vector<std::array<detail::Slot4, kMaxDerivativeOrder + 1>> z, p;
+    std::vector<double> angle, sin, cos;
+  };
+  struct NoSlots {};
+  std::conditional_t<std::is_same_v<Scalar, double>, Slots, NoSlots> simd{};
+
   bool restricted = false;                 ///< set_active_frames in effect
   std::vector<std::size_t> active_joints;  ///< moving joints computed when restricted (parents first)
   std::vector<std::size_t> active_attached;  ///< rigidly attached links computed when restricted
@@ -450,8 +469,103 @@ struct KinematicTreeData {
 
 namespace detail {
 
+#if PREDIK_SIMD_AVX2
+/// A frame's Motion read back from its FrameState (orders 0..K).
+template <int K>
+PREDIK_ALWAYS_INLINE simd::Motion<K> load_motion(const FrameState<double>& f) {
+  simd::Motion<K> m;
+  const double* R = f.pose.R.data();
+  m.c0 = simd::load3(R);
+  m.c1 = simd::load3(R + 3);
+  m.c2 = simd::load3(R + 6);
+  m.p = simd::load3(f.pose.p.data());
+  for (int k = 0; k < K; ++k) {
+    m.w[k] = simd::load3(f.w[static_cast<std::size_t>(k)].data());
+    m.dp[k] = simd::load3(f.dp[static_cast<std::size_t>(k)].data());
+  }
+  return m;
+}
+
+/// tree_fk for double in vector registers (detail/simd_kinematics.hpp). The
+/// parent's motion stays in registers when the parent is the previous
+/// joint's child (a chain), and is read back from data.link otherwise.
+template <int K>
+inline void tree_fk_simd(const KinematicTree<double>& model, KinematicTreeData<double>& data) {
+  using simd::v4;
+  const auto& joints = model.joints();
+  const std::vector<std::size_t>& list = data.restricted ? data.active_joints : model.moving_joints();
+  const std::size_t n = list.size();
+  auto& S = data.simd;
+  for (std::size_t l = 0; l < n; ++l) {
+    const TreeJoint<double>& jt = joints[list[l]];
+    const double q = data.qd[0][model.driving_coordinate(list[l])];
+    S.angle[l] = jt.mimic ? jt.mimic->multiplier * q + jt.mimic->offset : q;
+  }
+  sincos_block(S.angle.data(), S.sin.data(), S.cos.data(), n);   // all angles at once, in vector lanes
+  data.link[0].set_identity();
+  simd::Motion<K> carry = simd::Motion<K>::identity();
+  std::size_t carry_link = 0;
+  for (std::size_t l = 0; l < n; ++l) {
+    const std::size_t j = list[l];
+    const TreeJoint<double>& jt = joints[j];
+    const std::size_t P = model.anchor(jt.parent_link);
+    const simd::Motion<K> parent = P == carry_link ? carry : load_motion<K>(data.link[P]);
+    const int c = model.driving_coordinate(j);
+    double q[K + 1];
+    if (jt.mimic) {
+      for (int k = 0; k <= K; ++k) q[k] = jt.mimic->multiplier * data.qd[static_cast<std::size_t>(k)][c];
+      q[0] += jt.mimic->offset;
+    } else {
+      for (int k = 0; k <= K; ++k) q[k] = data.qd[static_cast<std::size_t>(k)][c];
+    }
+    const Transform<double>& placement = model.anchor_placement(j);
+    v4 m0, m1, m2;
+    simd::compose(parent.c0, parent.c1, parent.c2, placement.R.data(),
+                  model.anchor_placement_rotation(j).kind == RotationKind::identity, m0, m1, m2);
+    const v4 r0 = parent.c0 * placement.p[0] + parent.c1 * placement.p[1] + parent.c2 * placement.p[2];
+    const int a = model.aligned_axis_index(j);
+    const double sign = a >= 0 ? jt.axis[a] : 1.0;
+    const double* axis = jt.axis.data();
+    simd::Motion<K> child;
+    v4 z[K + 1];
+    const double cs = S.cos[l], sn = S.sin[l];
+    using simd::StepKind;
+    if (jt.type == JointType::revolute) {
+      switch (a) {
+        case 0: simd::joint_step<K, StepKind::revolute, 0>(parent, m0, m1, m2, r0, q, cs, sn, sign, axis, child, z); break;
+        case 1: simd::joint_step<K, StepKind::revolute, 1>(parent, m0, m1, m2, r0, q, cs, sn, sign, axis, child, z); break;
+        case 2: simd::joint_step<K, StepKind::revolute, 2>(parent, m0, m1, m2, r0, q, cs, sn, sign, axis, child, z); break;
+        default: simd::joint_step<K, StepKind::revolute, -1>(parent, m0, m1, m2, r0, q, cs, sn, sign, axis, child, z); break;
+      }
+    } else {
+      switch (a) {
+        case 0: simd::joint_step<K, StepKind::prismatic, 0>(parent, m0, m1, m2, r0, q, cs, sn, sign, axis, child, z); break;
+        case 1: simd::joint_step<K, StepKind::prismatic, 1>(parent, m0, m1, m2, r0, q, cs, sn, sign, axis, child, z); break;
+        case 2: simd::joint_step<K, StepKind::prismatic, 2>(parent, m0, m1, m2, r0, q, cs, sn, sign, axis, child, z); break;
+        default: simd::joint_step<K, StepKind::prismatic, -1>(parent, m0, m1, m2, r0, q, cs, sn, sign, axis, child, z); break;
+      }
+    }
+    simd::write_state<K>(child, data.link[jt.child_link]);
+    for (int k = 0; k <= K; ++k) simd::store(S.z[j][static_cast<std::size_t>(k)], z[k]);
+    simd::store(S.p[j][0], child.p);
+    for (int k = 1; k <= K; ++k) simd::store(S.p[j][static_cast<std::size_t>(k)], child.dp[k - 1]);
+    carry = child;
+    carry_link = jt.child_link;
+  }
+  for (const std::size_t l : data.restricted ? data.active_attached : model.attached_links())
+    offset_step<K>(model.anchor_offset(l), model.anchor_rotation(l), data.link[model.anchor(l)], data.link[l]);
+  data.order = K;
+}
+#endif
+
 template <int K, class Scalar>
 inline void tree_fk(const KinematicTree<Scalar>& model, KinematicTreeData<Scalar>& data) {
+#if PREDIK_SIMD_AVX2
+  if constexpr (std::is_same_v<Scalar, double>) {
+    tree_fk_simd<K>(model, data);
+    return;
+  }
+#endif
   const auto& joints = model.joints();
   data.link[0].set_identity();
   for (const std::size_t j : data.restricted ? data.active_joints : model.moving_joints()) {
@@ -559,6 +673,33 @@ void frame_jacobians(const KinematicTree<Scalar>& model, const KinematicTreeData
   }
   const FrameState<Scalar>& f = data.link[frame];
   const auto& joints = model.joints();
+#if PREDIK_SIMD_AVX2
+  if constexpr (std::is_same_v<Scalar, double>) {
+    using detail::simd::v4;
+    v4 pf[Order + 1];
+    for (int k = 0; k <= Order; ++k) pf[k] = detail::simd::load3(f.position_derivative(k).data());
+    for (const std::size_t ju : model.support(frame)) {   // non-mimic joints first: assigned, then mimic ones added
+      const TreeJoint<Scalar>& jt = joints[ju];
+      const int c = model.driving_coordinate(ju);
+      const detail::Slot4* zs = data.simd.z[ju].data();
+      const detail::Slot4* ps = data.simd.p[ju].data();
+      // columns come in any order: the linear rows are 3-wide stores (last = true)
+      if (!jt.mimic) {
+        if (jt.type == JointType::revolute)
+          detail::simd::jacobian_column<Order, false, true>(zs, ps, pf, 1.0, out, c, true);
+        else
+          detail::simd::jacobian_column<Order, false, false>(zs, ps, pf, 1.0, out, c, true);
+      } else {
+        const double factor = jt.mimic->multiplier;
+        if (jt.type == JointType::revolute)
+          detail::simd::jacobian_column<Order, true, true>(zs, ps, pf, factor, out, c, true);
+        else
+          detail::simd::jacobian_column<Order, true, false>(zs, ps, pf, factor, out, c, true);
+      }
+    }
+    return;
+  }
+#endif
   for (const std::size_t ju : model.support(frame)) {   // non-mimic joints first: assigned, then mimic ones added
     const TreeJoint<Scalar>& jt = joints[ju];
     const int c = model.driving_coordinate(ju);

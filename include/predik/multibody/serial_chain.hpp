@@ -26,6 +26,7 @@
 #include <Eigen/Core>
 
 #include "predik/multibody/detail/kinematics_step.hpp"
+#include "predik/multibody/detail/simd_kinematics.hpp"
 #include "predik/multibody/frame_state.hpp"
 #include "predik/multibody/joints.hpp"
 #include "predik/spatial/transform.hpp"
@@ -62,6 +63,14 @@ class SerialChain {
     std::array<FrameState<Scalar>, max_extra_frames> extra{};
     std::array<Vector, kMaxDerivativeOrder + 1> qd{};        ///< last q, dq, ... given to forward_kinematics
     int order = -1;                                          ///< derivative order of the last forward_kinematics
+    /// State of the vector path (detail/simd_kinematics.hpp, double only):
+    /// axis derivatives of joint i, origin derivatives of link i.
+    struct Slots {
+      std::array<std::array<detail::Slot4, kMaxDerivativeOrder + 1>, num_joints> z{};
+      std::array<std::array<detail::Slot4, kMaxDerivativeOrder + 1>, num_joints + 1> p{};
+    };
+    struct NoSlots {};
+    std::conditional_t<std::is_same_v<Scalar, double>, Slots, NoSlots> simd{};
   };
 
   /// placements[i]: frame of joint i-1 (base for i = 0) to frame of joint i at q = 0.
@@ -219,9 +228,69 @@ class SerialChain {
 
 namespace detail {
 
+#if PREDIK_SIMD_AVX2
+/// serial_fk for double in vector registers (detail/simd_kinematics.hpp).
+template <int K, class... Joints, std::size_t... I>
+inline void serial_fk_simd(const SerialChain<double, Joints...>& model, typename SerialChain<double, Joints...>::Data& data,
+                           std::index_sequence<I...>) {
+  using Chain = SerialChain<double, Joints...>;
+  using simd::v4;
+  constexpr std::size_t N = Chain::num_joints;
+  double qs[padded_lanes(N)] = {}, sn[padded_lanes(N)], cs[padded_lanes(N)];
+  for (std::size_t i = 0; i < N; ++i) qs[i] = Chain::coordinate[i] >= 0 ? data.qd[0][Chain::coordinate[i]] : 0.0;
+  sincos_block(qs, sn, cs, padded_lanes(N));   // all angles at once, in vector lanes
+  simd::Motion<K> parent = simd::Motion<K>::identity();
+  for (int k = 0; k <= K; ++k) simd::store(data.simd.p[0][static_cast<std::size_t>(k)], simd::broadcast(0));
+  const auto step = [&](auto index) {
+    constexpr std::size_t i = decltype(index)::value;
+    using J = std::tuple_element_t<i, typename Chain::JointTuple>;
+    constexpr int A = joint_axis_index<J>::value;
+    constexpr simd::StepKind kind = J::type == JointType::revolute    ? simd::StepKind::revolute
+                                    : J::type == JointType::prismatic ? simd::StepKind::prismatic
+                                                                      : simd::StepKind::fixed;
+    const Transform<double>& placement = model.placements()[i];
+    double q[K + 1];
+    if constexpr (J::nv == 1) {
+      constexpr int c = Chain::coordinate[i];
+      for (int k = 0; k <= K; ++k) q[k] = data.qd[static_cast<std::size_t>(k)][c];
+    } else {
+      for (int k = 0; k <= K; ++k) q[k] = 0;
+    }
+    const double c = cs[i], s = sn[i];
+    const double* axis = nullptr;
+    if constexpr (A < 0 && kind != simd::StepKind::fixed) axis = std::get<i>(model.joints()).axis.data();
+    v4 m0, m1, m2;
+    simd::compose(parent.c0, parent.c1, parent.c2, placement.R.data(),
+                  model.rotation_pattern(i).kind == RotationKind::identity, m0, m1, m2);
+    const v4 r0 = parent.c0 * placement.p[0] + parent.c1 * placement.p[1] + parent.c2 * placement.p[2];
+    simd::Motion<K> child;
+    v4 z[K + 1];
+    simd::joint_step<K, kind, A>(parent, m0, m1, m2, r0, q, c, s, 1.0, axis, child, z);
+    simd::write_state<K>(child, data.link[i + 1]);
+    if constexpr (kind != simd::StepKind::fixed)
+      for (int k = 0; k <= K; ++k) simd::store(data.simd.z[i][static_cast<std::size_t>(k)], z[k]);
+    simd::store(data.simd.p[i + 1][0], child.p);
+    for (int k = 1; k <= K; ++k) simd::store(data.simd.p[i + 1][static_cast<std::size_t>(k)], child.dp[k - 1]);
+    parent = child;
+  };
+  (step(std::integral_constant<std::size_t, I>{}), ...);
+  for (std::size_t e = 0; e < model.num_extra_frames(); ++e) {
+    const auto& f = model.extra_frame(e);
+    offset_step<K>(f.offset, f.rotation, data.link[f.joint + 1], data.extra[e]);
+  }
+  data.order = K;
+}
+#endif
+
 template <int K, class Scalar, class... Joints, std::size_t... I>
 inline void serial_fk(const SerialChain<Scalar, Joints...>& model, typename SerialChain<Scalar, Joints...>::Data& data,
                       std::index_sequence<I...>) {
+#if PREDIK_SIMD_AVX2
+  if constexpr (std::is_same_v<Scalar, double>) {
+    serial_fk_simd<K>(model, data, std::index_sequence<I...>{});
+    return;
+  }
+#endif
   using Chain = SerialChain<Scalar, Joints...>;
   const auto step = [&](auto index) {
     constexpr std::size_t i = decltype(index)::value;
@@ -288,6 +357,30 @@ void frame_jacobians(const SerialChain<Scalar, Joints...>& model, const typename
   detail::check_order(Order, data.order);
   const FrameState<Scalar>& f = detail::serial_frame_state(model, data, frame);
   const int support = model.frame_parent_joint(frame);   // joints 0..support move the frame
+#if PREDIK_SIMD_AVX2
+  if constexpr (std::is_same_v<Scalar, double>) {
+    using detail::simd::v4;
+    v4 pf[Order + 1];
+    for (int k = 0; k <= Order; ++k) pf[k] = detail::simd::load3(f.position_derivative(k).data());
+    const auto column = [&](auto index) {
+      constexpr std::size_t i = decltype(index)::value;
+      using J = std::tuple_element_t<i, typename Chain::JointTuple>;
+      if constexpr (J::nv == 1) {
+        constexpr int c = Chain::coordinate[i];
+        if (static_cast<int>(i) <= support) {
+          detail::simd::jacobian_column<Order, false, J::type == JointType::revolute>(
+              data.simd.z[i].data(), data.simd.p[i + 1].data(), pf, 1.0, out, c, c + 1 == Chain::NV);
+        } else {
+          for (int k = 0; k <= Order; ++k) out[static_cast<std::size_t>(k)].col(c).setZero();
+        }
+      }
+    };
+    [&]<std::size_t... I>(std::index_sequence<I...>) {
+      (column(std::integral_constant<std::size_t, I>{}), ...);
+    }(std::make_index_sequence<sizeof...(Joints)>{});
+    return;
+  }
+#endif
   const Scalar one(1);
   const auto column = [&](auto index) {
     constexpr std::size_t i = decltype(index)::value;

@@ -24,24 +24,18 @@
 /// Any other scalar (float, ceres::Jet) uses `sin` and `cos` found by ADL.
 
 #include <cmath>
+#include <cstddef>
 #include <cstdint>
-#include <cstring>
+#include <bit>
 
-#if defined(__GNUC__) || defined(__clang__)
-#define PREDIK_ALWAYS_INLINE [[gnu::always_inline]] inline
-#else
-#define PREDIK_ALWAYS_INLINE inline
-#endif
+#include "predik/spatial/inline.hpp"
 
 namespace predik::detail {
 
-/// sin(x) and cos(x) for double; see the file comment for the method and its error.
-PREDIK_ALWAYS_INLINE void sincos(double x, double& s, double& c) noexcept {
-  if (!(std::abs(x) <= 1e5)) {   // large, infinite or NaN
-    s = std::sin(x);
-    c = std::cos(x);
-    return;
-  }
+/// The branch-free part of sincos, for |x| <= 1e5 (the caller checks the
+/// range): it vectorizes, and the loop over a block of angles
+/// (sincos_block, below) shares it, so both give the same bits.
+PREDIK_ALWAYS_INLINE void sincos_core(double x, double& s, double& c) noexcept {
   constexpr double two_over_pi = 0.63661977236758134308;
   constexpr double P1 = 6746518852.0 / 4294967296.0;              // 0x1921fb544 / 2^32
   constexpr double P2 = 4484108710.0 / 73786976294838206464.0;    // / 2^66
@@ -51,9 +45,7 @@ PREDIK_ALWAYS_INLINE void sincos(double x, double& s, double& c) noexcept {
   constexpr double shifter = 6755399441055744.0;
   const double t = x * two_over_pi + shifter;
   const double k = t - shifter;
-  std::uint64_t bits;
-  std::memcpy(&bits, &t, sizeof bits);
-  const unsigned quadrant = static_cast<unsigned>(bits) & 3u;
+  const std::uint64_t bits = std::bit_cast<std::uint64_t>(t);
   const double r = ((x - k * P1) - k * P2) - k * P3;
   const double z = r * r;
   // 1/(2n+1)! and 1/(2n)! with alternating signs
@@ -66,11 +58,43 @@ PREDIK_ALWAYS_INLINE void sincos(double x, double& s, double& c) noexcept {
       r + r * z * (s3 + z * (s5 + z * (s7 + z * (s9 + z * (s11 + z * (s13 + z * (s15 + z * s17)))))));
   const double pc = 1.0 + z * (c2 + z * (c4 + z * (c6 + z * (c8 + z * (c10 + z * (c12 + z * (c14 + z * c16)))))));
   // x = k pi/2 + r: quadrant 1 -> (cos r, -sin r), 2 -> (-sin r, -cos r), 3 -> (-cos r, sin r)
-  const bool swap = (quadrant & 1u) != 0;
-  const double ss = swap ? pc : ps;
-  const double cc = swap ? ps : pc;
-  s = (quadrant & 2u) ? -ss : ss;
-  c = ((quadrant + 1u) & 2u) ? -cc : cc;
+  // (in integer operations on the bits, which vectorize with SSE2: the
+  // swap is a mask, a negation flips the sign bit, as unary minus does)
+  const std::uint64_t swap = std::uint64_t(0) - (bits & 1u);   // all ones in quadrants 1 and 3
+  const std::uint64_t sb = std::bit_cast<std::uint64_t>(ps), cb = std::bit_cast<std::uint64_t>(pc);
+  const std::uint64_t ss = (cb & swap) | (sb & ~swap);
+  const std::uint64_t cc = (sb & swap) | (cb & ~swap);
+  s = std::bit_cast<double>(ss ^ ((bits & 2u) << 62));
+  c = std::bit_cast<double>(cc ^ (((bits + 1u) & 2u) << 62));
+}
+
+/// sin(x) and cos(x) for double; see the file comment for the method and its error.
+PREDIK_ALWAYS_INLINE void sincos(double x, double& s, double& c) noexcept {
+  if (!(std::abs(x) <= 1e5)) {   // large, infinite or NaN
+    s = std::sin(x);
+    c = std::cos(x);
+    return;
+  }
+  sincos_core(x, s, c);
+}
+
+/// Lanes a block of angles is padded to (a multiple of every vector width).
+constexpr std::size_t padded_lanes(std::size_t n) { return (n + 3) / 4 * 4; }
+
+/// s[l], c[l] = sin, cos of x[l] for l < n: the arithmetic of sincos (same
+/// bits) without its branch, so that the loop runs in vector lanes; the
+/// lanes out of its range (|x| > 1e5, inf, NaN) are then redone by libm.
+PREDIK_ALWAYS_INLINE void sincos_block(const double* PREDIK_RESTRICT x, double* PREDIK_RESTRICT s,
+                                       double* PREDIK_RESTRICT c, std::size_t n) noexcept {
+  for (std::size_t l = 0; l < n; ++l) sincos_core(x[l], s[l], c[l]);
+  bool out_of_range = false;
+  for (std::size_t l = 0; l < n; ++l) out_of_range |= !(std::abs(x[l]) <= 1e5);
+  if (out_of_range)
+    for (std::size_t l = 0; l < n; ++l)
+      if (!(std::abs(x[l]) <= 1e5)) {
+        s[l] = std::sin(x[l]);
+        c[l] = std::cos(x[l]);
+      }
 }
 
 /// Any other scalar: `sin` and `cos` by ADL (std for float, ceres for Jet).

@@ -1,0 +1,14 @@
+#pragma once
+/// \file
+/// Compiler hints used by the hot paths: PREDIK_ALWAYS_INLINE (the inliner's
+/// budget is exhausted in the unrolled joint recursion, and small helpers
+/// would become calls) and PREDIK_RESTRICT (lets the vectorizer skip its
+/// run-time aliasing checks on the structure-of-arrays loops).
+
+#if defined(__GNUC__) || defined(__clang__)
+#define PREDIK_ALWAYS_INLINE [[gnu::always_inline]] inline
+#define PREDIK_RESTRICT __restrict
+#else
+#define PREDIK_ALWAYS_INLINE inline
+#define PREDIK_RESTRICT
+#endif
