@@ -32,10 +32,9 @@
 
 namespace predik::detail {
 
-/// The branch-free part of sincos, for |x| <= 1e5 (the caller checks the
-/// range): it vectorizes, and the loop over a block of angles
-/// (sincos_block, below) shares it, so both give the same bits.
-PREDIK_ALWAYS_INLINE void sincos_core(double x, double& s, double& c) noexcept {
+/// Range reduction and the two polynomials, for |x| <= 1e5: x = k pi/2 + r,
+/// ps = sin r, pc = cos r, and k mod 4 in the low bits of `bits`.
+PREDIK_ALWAYS_INLINE void sincos_parts(double x, double& ps, double& pc, std::uint64_t& bits) noexcept {
   constexpr double two_over_pi = 0.63661977236758134308;
   constexpr double P1 = 6746518852.0 / 4294967296.0;              // 0x1921fb544 / 2^32
   constexpr double P2 = 4484108710.0 / 73786976294838206464.0;    // / 2^66
@@ -45,7 +44,7 @@ PREDIK_ALWAYS_INLINE void sincos_core(double x, double& s, double& c) noexcept {
   constexpr double shifter = 6755399441055744.0;
   const double t = x * two_over_pi + shifter;
   const double k = t - shifter;
-  const std::uint64_t bits = std::bit_cast<std::uint64_t>(t);
+  bits = std::bit_cast<std::uint64_t>(t);
   const double r = ((x - k * P1) - k * P2) - k * P3;
   const double z = r * r;
   // 1/(2n+1)! and 1/(2n)! with alternating signs
@@ -54,12 +53,19 @@ PREDIK_ALWAYS_INLINE void sincos_core(double x, double& s, double& c) noexcept {
                    s17 = 1.0 / 355687428096000.0;
   constexpr double c2 = -0.5, c4 = 1.0 / 24.0, c6 = -1.0 / 720.0, c8 = 1.0 / 40320.0, c10 = -1.0 / 3628800.0,
                    c12 = 1.0 / 479001600.0, c14 = -1.0 / 87178291200.0, c16 = 1.0 / 20922789888000.0;
-  const double ps =
+  ps =
       r + r * z * (s3 + z * (s5 + z * (s7 + z * (s9 + z * (s11 + z * (s13 + z * (s15 + z * s17)))))));
-  const double pc = 1.0 + z * (c2 + z * (c4 + z * (c6 + z * (c8 + z * (c10 + z * (c12 + z * (c14 + z * c16)))))));
-  // x = k pi/2 + r: quadrant 1 -> (cos r, -sin r), 2 -> (-sin r, -cos r), 3 -> (-cos r, sin r)
-  // (in integer operations on the bits, which vectorize with SSE2: the
-  // swap is a mask, a negation flips the sign bit, as unary minus does)
+  pc = 1.0 + z * (c2 + z * (c4 + z * (c6 + z * (c8 + z * (c10 + z * (c12 + z * (c14 + z * c16)))))));
+}
+
+/// The branch-free form of sincos for |x| <= 1e5 (the caller checks the
+/// range): the quadrant's swap and signs in integer operations on the bits,
+/// which vectorize with SSE2 (a negation flips the sign bit, as unary minus
+/// does, so the result has the same bits as sincos). Used by sincos_block.
+PREDIK_ALWAYS_INLINE void sincos_core(double x, double& s, double& c) noexcept {
+  double ps, pc;
+  std::uint64_t bits;
+  sincos_parts(x, ps, pc, bits);
   const std::uint64_t swap = std::uint64_t(0) - (bits & 1u);   // all ones in quadrants 1 and 3
   const std::uint64_t sb = std::bit_cast<std::uint64_t>(ps), cb = std::bit_cast<std::uint64_t>(pc);
   const std::uint64_t ss = (cb & swap) | (sb & ~swap);
@@ -75,7 +81,17 @@ PREDIK_ALWAYS_INLINE void sincos(double x, double& s, double& c) noexcept {
     c = std::cos(x);
     return;
   }
-  sincos_core(x, s, c);
+  double ps, pc;
+  std::uint64_t bits;
+  sincos_parts(x, ps, pc, bits);
+  // x = k pi/2 + r: quadrant 1 -> (cos r, -sin r), 2 -> (-sin r, -cos r), 3 -> (-cos r, sin r)
+  // (selects, which are cheaper than sincos_core's bit operations in scalar code)
+  const unsigned quadrant = static_cast<unsigned>(bits) & 3u;
+  const bool swap = (quadrant & 1u) != 0;
+  const double ss = swap ? pc : ps;
+  const double cc = swap ? ps : pc;
+  s = (quadrant & 2u) ? -ss : ss;
+  c = ((quadrant + 1u) & 2u) ? -cc : cc;
 }
 
 /// Lanes a block of angles is padded to (a multiple of every vector width).
