@@ -181,3 +181,47 @@ TEST_CASE("retarget: JVRC-1 (hands r_wrist / l_wrist) turns its own valve, smoot
   CHECK(newmark.acceleration_rms * 5.0 <= standard.acceleration_rms);
   CHECK(bspline.acceleration_rms * 5.0 <= standard.acceleration_rms);
 }
+
+TEST_CASE("PredictiveIK on a tree computes only its task frames' root paths, and steps exactly as with every frame") {
+  const KinematicTree<double> robot = load_urdf_file(jvrc1_path);
+  const std::size_t hand = robot.frame_index("r_wrist"), foot = robot.frame_index("L_ANKLE_P_S");
+  Eigen::VectorXd q0(robot.nv());   // mid-range, inside every limit
+  const Eigen::VectorXd lo = robot.position_lower(), hi = robot.position_upper();
+  for (Eigen::Index i = 0; i < robot.nv(); ++i)
+    q0[i] = std::isfinite(lo[i]) && std::isfinite(hi[i]) ? 0.5 * (lo[i] + hi[i]) : 0.1;
+  KinematicTreeData<double> d0(robot);
+  forward_kinematics(robot, d0, q0);
+  const Transform<double> start = frame_placement(robot, d0, hand);
+  const auto reference = [start](const double& t, TaskReference<double>& out) {
+    out.pose = start;
+    out.pose.p += Eigen::Vector3d(0.05 * std::sin(t), 0.04 * (1 - std::cos(t)), 0.03 * std::sin(2 * t));
+    out.velocity.setZero();
+    out.velocity.tail<3>() = Eigen::Vector3d(0.05 * std::cos(t), 0.04 * std::sin(t), 0.06 * std::cos(2 * t));
+  };
+  Task<double> task("r_wrist", TaskKind::position, reference, 10.0, 1000.0);
+  task.axes = TaskAxes::linear("xyz");
+  using Param = CubicBSpline<5, 4>;
+  using IK = PredictiveIK<KinematicTree<double>, Param, ActiveSetSolver<double>>;
+  IK::Settings s;
+  s.velocity_weight = Eigen::VectorXd::Constant(robot.nv(), 1e-3);
+  s.acceleration_weight = Eigen::VectorXd::Constant(robot.nv(), 1e-4);
+  IK restricted(robot, Param(0.01, 0.02), {task}, s);
+  IK full(robot, Param(0.01, 0.02), {task}, s);
+  full.data().clear_active_frames();
+  CHECK(restricted.data().is_active(hand));
+  CHECK_FALSE(restricted.data().is_active(foot));
+  CHECK(full.data().is_active(foot));
+  const Eigen::VectorXd zero = Eigen::VectorXd::Zero(robot.nv());
+  restricted.reset(0.0, q0, zero, zero);
+  full.reset(0.0, q0, zero, zero);
+  for (int k = 0; k < 100; ++k) {
+    CAPTURE(k);
+    REQUIRE(restricted.step().status == QpStatus::optimal);
+    REQUIRE(full.step().status == QpStatus::optimal);
+    REQUIRE((restricted.state().q - full.state().q).cwiseAbs().maxCoeff() == 0.0);
+  }
+  CHECK(restricted.task_error(0).tail<3>().norm() < 0.01);
+  CHECK_THROWS_WITH_AS(frame_placement(robot, restricted.data(), foot),
+                       "frame 'L_ANKLE_P_S' is not among the active frames of this Data (set_active_frames)",
+                       std::invalid_argument);
+}

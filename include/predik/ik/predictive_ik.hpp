@@ -38,6 +38,7 @@
 #include <fstream>
 #include <limits>
 #include <stdexcept>
+#include <span>
 #include <string>
 #include <utility>
 #include <vector>
@@ -204,6 +205,13 @@ class PredictiveIK {
       m_ += r.count;
       tasks_.push_back(std::move(r));
     }
+    // a tree computes only what the tasks need: the root paths of their
+    // frames (a humanoid's legs are skipped when the tasks are its hands)
+    if constexpr (requires(typename Model::Data& d, std::span<const std::size_t> f) { d.set_active_frames(model, f); }) {
+      std::vector<std::size_t> frames;
+      for (const auto& t : tasks_) frames.push_back(static_cast<std::size_t>(t.frame));
+      data_.set_active_frames(model_, frames);
+    }
     auto vec_or = [&](VectorX& v, const VectorX& fallback, const char* name) {
       if (v.size() == 0) v = fallback;
       if (v.size() != n_)
@@ -314,6 +322,10 @@ class PredictiveIK {
   const Settings& settings() const { return settings_; }
   const Param& parameterization() const { return param_; }
   const Model& model() const { return model_; }
+  /// The kinematics workspace of the last assemble(). For a KinematicTree it
+  /// is restricted to the task frames (set_active_frames): the other frames
+  /// are not computed and asking for them throws; call
+  /// data().clear_active_frames() to have every frame computed again.
   typename Model::Data& data() { return data_; }
   /// The QP of the last step() (valid also when it failed).
   const Problem& problem() const { return problem_; }
