@@ -357,37 +357,26 @@ void frame_jacobians(const SerialChain<Scalar, Joints...>& model, const typename
   detail::check_order(Order, data.order);
   const FrameState<Scalar>& f = detail::serial_frame_state(model, data, frame);
   const int support = model.frame_parent_joint(frame);   // joints 0..support move the frame
-#if PREDIK_SIMD_AVX2
-  if constexpr (std::is_same_v<Scalar, double>) {
-    using detail::simd::v4;
-    v4 pf[Order + 1];
-    for (int k = 0; k <= Order; ++k) pf[k] = detail::simd::load3(f.position_derivative(k).data());
-    const auto column = [&](auto index) {
-      constexpr std::size_t i = decltype(index)::value;
-      using J = std::tuple_element_t<i, typename Chain::JointTuple>;
-      if constexpr (J::nv == 1) {
-        constexpr int c = Chain::coordinate[i];
-        if (static_cast<int>(i) <= support) {
-          detail::simd::jacobian_column<Order, false, J::type == JointType::revolute>(
-              data.simd.z[i].data(), data.simd.p[i + 1].data(), pf, 1.0, out, c, c + 1 == Chain::NV);
-        } else {
-          for (int k = 0; k <= Order; ++k) out[static_cast<std::size_t>(k)].col(c).setZero();
-        }
-      }
-    };
-    [&]<std::size_t... I>(std::index_sequence<I...>) {
-      (column(std::integral_constant<std::size_t, I>{}), ...);
-    }(std::make_index_sequence<sizeof...(Joints)>{});
-    return;
-  }
-#endif
   const Scalar one(1);
+#if PREDIK_SIMD_AVX2
+  constexpr bool vector_path = std::is_same_v<Scalar, double>;   // detail/simd_kinematics.hpp
+  [[maybe_unused]] detail::simd::v4 pf[Order + 1];
+  if constexpr (vector_path)
+    for (int k = 0; k <= Order; ++k) pf[k] = detail::simd::load3(f.position_derivative(k).data());
+#endif
   const auto column = [&](auto index) {
     constexpr std::size_t i = decltype(index)::value;
     using J = std::tuple_element_t<i, typename Chain::JointTuple>;
     if constexpr (J::nv == 1) {
       constexpr int c = Chain::coordinate[i];
       if (static_cast<int>(i) <= support) {
+#if PREDIK_SIMD_AVX2
+        if constexpr (vector_path) {
+          detail::simd::jacobian_column<Order, false, J::type == JointType::revolute>(
+              data.simd.z[i].data(), data.simd.p[i + 1].data(), pf, 1.0, out, c, c + 1 == Chain::NV);
+          return;
+        }
+#endif
         detail::jacobian_column<Order, false, J::type>(data.axis[i], data.link[i + 1], f, one, out, c);
       } else {
         for (int k = 0; k <= Order; ++k) out[static_cast<std::size_t>(k)].col(c).setZero();
