@@ -27,11 +27,12 @@ template <class Param>
 void planar_step(benchmark::State& state, p4::Method method, Param param) {
   const p4::Chain chain = p4::make_chain();
   p4::Options o;
-  auto ik = p4::make_ik(method, chain, param, o,
-                        method == p4::Method::explicit_step ? JacobianPrediction::frozen : JacobianPrediction::second_order);
+  auto ik =
+      p4::make_ik(method, chain, param, o,
+                  method == p4::Method::explicit_step ? JacobianPrediction::frozen : JacobianPrediction::second_order);
   int k = 0;
   for (auto _ : state) {
-    if (k == o.steps) {   // restart the 4 s experiment (cheap; keeps the mix of active sets realistic)
+    if (k == o.steps) {  // restart the 4 s experiment (cheap; keeps the mix of active sets realistic)
       state.PauseTiming();
       ik.reset(0.0, p4::initial_q(), p4::Vec4::Zero(), p4::Vec4::Zero());
       k = 0;
@@ -45,7 +46,9 @@ void planar_step(benchmark::State& state, p4::Method method, Param param) {
 
 void BM_planar_standard(benchmark::State& s) { planar_step(s, p4::Method::standard, Euler<>(0.005)); }
 void BM_planar_explicit(benchmark::State& s) { planar_step(s, p4::Method::explicit_step, ExplicitNextStep<>(0.005)); }
-void BM_planar_newmark(benchmark::State& s) { planar_step(s, p4::Method::newmark, NewmarkBeta<>(0.005, 0.5, 11.0 / 12.0)); }
+void BM_planar_newmark(benchmark::State& s) {
+  planar_step(s, p4::Method::newmark, NewmarkBeta<>(0.005, 0.5, 11.0 / 12.0));
+}
 void BM_planar_bspline(benchmark::State& s) { planar_step(s, p4::Method::bspline, CubicBSpline<5, 8>(0.005, 0.02)); }
 BENCHMARK(BM_planar_standard);
 BENCHMARK(BM_planar_explicit);
@@ -56,7 +59,8 @@ BENCHMARK(BM_planar_bspline);
 void BM_planar_run_newmark(benchmark::State& state) {
   const p4::Chain chain = p4::make_chain();
   p4::Options o;
-  auto ik = p4::make_ik(p4::Method::newmark, chain, NewmarkBeta<>(0.005, 0.5, 11.0 / 12.0), o, JacobianPrediction::second_order);
+  auto ik = p4::make_ik(p4::Method::newmark, chain, NewmarkBeta<>(0.005, 0.5, 11.0 / 12.0), o,
+                        JacobianPrediction::second_order);
   for (auto _ : state) {
     ik.reset(0.0, p4::initial_q(), p4::Vec4::Zero(), p4::Vec4::Zero());
     for (int k = 0; k < o.steps; ++k) {
@@ -74,7 +78,8 @@ using PandaChain = SerialChain<double, RevoluteZ, RevoluteZ, RevoluteZ, Revolute
 PandaChain make_panda_chain() {
   const double h = M_PI / 2;
   const double roll[7] = {0, -h, h, h, -h, h, h};
-  const double xyz[7][3] = {{0, 0, 0.333}, {0, 0, 0}, {0, -0.316, 0}, {0.0825, 0, 0}, {-0.0825, 0.384, 0}, {0, 0, 0}, {0.088, 0, 0}};
+  const double xyz[7][3] = {{0, 0, 0.333},       {0, 0, 0}, {0, -0.316, 0}, {0.0825, 0, 0},
+                            {-0.0825, 0.384, 0}, {0, 0, 0}, {0.088, 0, 0}};
   PandaChain::Placements pl;
   for (int i = 0; i < 7; ++i) {
     pl[std::size_t(i)].R = Eigen::AngleAxisd(roll[i], Eigen::Vector3d::UnitX()).toRotationMatrix();
@@ -106,14 +111,15 @@ Task<double> panda_task(const Model& model) {
   typename Model::Data d(model);
   forward_kinematics(model, d, typename Model::Vector(panda_start(model)));
   const Transform<double> start = frame_placement(model, d, model.frame_index("panda_link8"));
-  return Task<double>("panda_link8", TaskKind::pose,
-                      [start](const double& t, TaskReference<double>& out) {
-                        const double w = 1.0, r = 0.1, wz = 0.3;
-                        out.pose.p = start.p + Eigen::Vector3d(0, r * std::sin(w * t), r * (std::cos(w * t) - 1));
-                        out.pose.R = Eigen::AngleAxisd(0.2 * std::sin(wz * t), Eigen::Vector3d::UnitZ()).toRotationMatrix() * start.R;
-                        out.velocity << 0, 0, 0.2 * wz * std::cos(wz * t), 0, r * w * std::cos(w * t), -r * w * std::sin(w * t);
-                      },
-                      10.0, 1000.0);
+  return Task<double>(
+      "panda_link8", TaskKind::pose,
+      [start](const double& t, TaskReference<double>& out) {
+        const double w = 1.0, r = 0.1, wz = 0.3;
+        out.pose.p = start.p + Eigen::Vector3d(0, r * std::sin(w * t), r * (std::cos(w * t) - 1));
+        out.pose.R = Eigen::AngleAxisd(0.2 * std::sin(wz * t), Eigen::Vector3d::UnitZ()).toRotationMatrix() * start.R;
+        out.velocity << 0, 0, 0.2 * wz * std::cos(wz * t), 0, r * w * std::cos(w * t), -r * w * std::sin(w * t);
+      },
+      10.0, 1000.0);
 }
 
 template <class Model, class Param>
@@ -149,10 +155,18 @@ const PandaChain& panda_chain() {
   return c;
 }
 
-void BM_panda_chain_newmark(benchmark::State& s) { panda_step(s, panda_chain(), NewmarkBeta<>(0.005, 0.5, 11.0 / 12.0), false); }
-void BM_panda_chain_newmark_eliminated(benchmark::State& s) { panda_step(s, panda_chain(), NewmarkBeta<>(0.005, 0.5, 11.0 / 12.0), true); }
-void BM_panda_chain_bspline(benchmark::State& s) { panda_step(s, panda_chain(), CubicBSpline<5, 8>(0.005, 0.02), false); }
-void BM_panda_chain_bspline_eliminated(benchmark::State& s) { panda_step(s, panda_chain(), CubicBSpline<5, 8>(0.005, 0.02), true); }
+void BM_panda_chain_newmark(benchmark::State& s) {
+  panda_step(s, panda_chain(), NewmarkBeta<>(0.005, 0.5, 11.0 / 12.0), false);
+}
+void BM_panda_chain_newmark_eliminated(benchmark::State& s) {
+  panda_step(s, panda_chain(), NewmarkBeta<>(0.005, 0.5, 11.0 / 12.0), true);
+}
+void BM_panda_chain_bspline(benchmark::State& s) {
+  panda_step(s, panda_chain(), CubicBSpline<5, 8>(0.005, 0.02), false);
+}
+void BM_panda_chain_bspline_eliminated(benchmark::State& s) {
+  panda_step(s, panda_chain(), CubicBSpline<5, 8>(0.005, 0.02), true);
+}
 BENCHMARK(BM_panda_chain_newmark);
 BENCHMARK(BM_panda_chain_newmark_eliminated);
 BENCHMARK(BM_panda_chain_bspline);
@@ -163,10 +177,16 @@ const KinematicTree<double>& panda_tree() {
   static const KinematicTree<double> t = load_urdf_file(std::string(PREDIK_SHARED_DIR) + "/robots/panda.urdf");
   return t;
 }
-void BM_panda_urdf_newmark(benchmark::State& s) { panda_step(s, panda_tree(), NewmarkBeta<>(0.005, 0.5, 11.0 / 12.0), false); }
-void BM_panda_urdf_newmark_eliminated(benchmark::State& s) { panda_step(s, panda_tree(), NewmarkBeta<>(0.005, 0.5, 11.0 / 12.0), true); }
+void BM_panda_urdf_newmark(benchmark::State& s) {
+  panda_step(s, panda_tree(), NewmarkBeta<>(0.005, 0.5, 11.0 / 12.0), false);
+}
+void BM_panda_urdf_newmark_eliminated(benchmark::State& s) {
+  panda_step(s, panda_tree(), NewmarkBeta<>(0.005, 0.5, 11.0 / 12.0), true);
+}
 void BM_panda_urdf_bspline(benchmark::State& s) { panda_step(s, panda_tree(), CubicBSpline<5, 8>(0.005, 0.02), false); }
-void BM_panda_urdf_bspline_eliminated(benchmark::State& s) { panda_step(s, panda_tree(), CubicBSpline<5, 8>(0.005, 0.02), true); }
+void BM_panda_urdf_bspline_eliminated(benchmark::State& s) {
+  panda_step(s, panda_tree(), CubicBSpline<5, 8>(0.005, 0.02), true);
+}
 BENCHMARK(BM_panda_urdf_newmark);
 BENCHMARK(BM_panda_urdf_newmark_eliminated);
 BENCHMARK(BM_panda_urdf_bspline);

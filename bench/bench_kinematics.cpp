@@ -150,7 +150,7 @@ Mat18 cmtm(const Mat6& A, const Eigen::Matrix<double, 6, 1>& v, const Eigen::Mat
 
 struct DenseCmtm {
   std::vector<PathJoint> path;
-  std::vector<Mat18, Eigen::aligned_allocator<Mat18>> X;   // world CMTM of each joint frame
+  std::vector<Mat18, Eigen::aligned_allocator<Mat18>> X;  // world CMTM of each joint frame
   explicit DenseCmtm(std::vector<PathJoint> p) : path(std::move(p)), X(path.size()) {}
 
   /// J, J', J'' (6 x nv each) at the end of the path, by the literal products
@@ -184,7 +184,7 @@ struct DenseCmtm {
     const Eigen::Matrix3d P = Xn.block<3, 3>(3, 0) * R.transpose();                                   // [p x]
     const Eigen::Matrix3d Pd = (Xn.block<3, 3>(9, 0) - P * Rd) * R.transpose();                       // [pdot x]
     const Eigen::Matrix3d Pdd = (2 * Xn.block<3, 3>(15, 0) - 2 * Pd * Rd - P * Rdd) * R.transpose();  // [pddot x]
-    Mat6 Ai = Mat6::Identity(), Aid = Mat6::Zero(), Aidd = Mat6::Zero();   // A_{n+}^{-1} and its derivatives
+    Mat6 Ai = Mat6::Identity(), Aid = Mat6::Zero(), Aidd = Mat6::Zero();  // A_{n+}^{-1} and its derivatives
     Ai.bottomLeftCorner<3, 3>() = -P;
     Aid.bottomLeftCorner<3, 3>() = -Pd;
     Aidd.bottomLeftCorner<3, 3>() = -Pdd;
@@ -195,11 +195,13 @@ struct DenseCmtm {
       if (j.coordinate < 0) continue;
       Eigen::Matrix<double, 18, 3> G = Eigen::Matrix<double, 18, 3>::Zero();
       for (int b = 0; b < 3; ++b) {
-        if (j.type == predik::JointType::revolute) G.block<3, 1>(6 * b, b) = j.axis;
-        else G.block<3, 1>(6 * b + 3, b) = j.axis;
+        if (j.type == predik::JointType::revolute)
+          G.block<3, 1>(6 * b, b) = j.axis;
+        else
+          G.block<3, 1>(6 * b + 3, b) = j.axis;
       }
       const Mat18 rel = Xn_inv * X[i];
-      const Eigen::Matrix<double, 18, 3> Jt = rel * G;   // T(J_j), errata's corrected Eq. 31
+      const Eigen::Matrix<double, 18, 3> Jt = rel * G;  // T(J_j), errata's corrected Eq. 31
       out[0].col(j.coordinate) = Jt.block<6, 1>(0, 0);
       out[1].col(j.coordinate) = Jt.block<6, 1>(6, 0);
       out[2].col(j.coordinate) = 2 * Jt.block<6, 1>(12, 0);
@@ -253,8 +255,7 @@ auto make_serial(const std::vector<PathJoint>& path, std::index_sequence<I...>) 
   typename Chain::Placements pl;
   for (std::size_t i = 0; i < sizeof...(I); ++i) pl[i] = path[i].placement;
   typename Chain::JointTuple joints;
-  if constexpr (std::is_same_v<J, predik::Revolute>)
-    ((std::get<I>(joints).axis = path[I].axis), ...);
+  if constexpr (std::is_same_v<J, predik::Revolute>) ((std::get<I>(joints).axis = path[I].axis), ...);
   return Chain(pl, joints);
 }
 
@@ -288,8 +289,8 @@ void bench_tree(benchmark::State& st, const Robot* r, bool restricted) {
     benchmark::ClobberMemory();
   }
   st.counters["dof"] = static_cast<double>(t.nv());
-  st.counters["per_dof"] = benchmark::Counter(static_cast<double>(t.nv()),
-                                              benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
+  st.counters["per_dof"] = benchmark::Counter(
+      static_cast<double>(t.nv()), benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
 }
 
 template <int Order, class Chain>
@@ -306,8 +307,8 @@ void bench_serial(benchmark::State& st, std::shared_ptr<Chain> chain, std::size_
     benchmark::ClobberMemory();
   }
   st.counters["dof"] = Chain::NV;
-  st.counters["per_dof"] = benchmark::Counter(Chain::NV, benchmark::Counter::kIsIterationInvariantRate |
-                                                             benchmark::Counter::kInvert);
+  st.counters["per_dof"] =
+      benchmark::Counter(Chain::NV, benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
 }
 
 void bench_kdl_jac(benchmark::State& st, std::shared_ptr<KDL::Chain> chain) {
@@ -323,7 +324,8 @@ void bench_kdl_jac(benchmark::State& st, std::shared_ptr<KDL::Chain> chain) {
     benchmark::ClobberMemory();
   }
   st.counters["dof"] = n;
-  st.counters["per_dof"] = benchmark::Counter(n, benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
+  st.counters["per_dof"] =
+      benchmark::Counter(n, benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
 }
 
 void bench_kdl_jacdot(benchmark::State& st, std::shared_ptr<KDL::Chain> chain) {
@@ -342,7 +344,8 @@ void bench_kdl_jacdot(benchmark::State& st, std::shared_ptr<KDL::Chain> chain) {
     benchmark::ClobberMemory();
   }
   st.counters["dof"] = n;
-  st.counters["per_dof"] = benchmark::Counter(n, benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
+  st.counters["per_dof"] =
+      benchmark::Counter(n, benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
 }
 
 void bench_dense(benchmark::State& st, std::shared_ptr<DenseCmtm> dense, Eigen::Index nv) {
@@ -354,8 +357,8 @@ void bench_dense(benchmark::State& st, std::shared_ptr<DenseCmtm> dense, Eigen::
     benchmark::ClobberMemory();
   }
   st.counters["dof"] = static_cast<double>(nv);
-  st.counters["per_dof"] = benchmark::Counter(static_cast<double>(nv), benchmark::Counter::kIsIterationInvariantRate |
-                                                                          benchmark::Counter::kInvert);
+  st.counters["per_dof"] = benchmark::Counter(
+      static_cast<double>(nv), benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
 }
 
 // ---- cross-checks before timing ------------------------------------------------

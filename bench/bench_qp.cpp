@@ -17,7 +17,7 @@
 
 namespace {
 
-constexpr int kSequence = 64;   // problems in one receding-horizon sequence
+constexpr int kSequence = 64;  // problems in one receding-horizon sequence
 
 /// A sequence of IK-shaped QPs: nj joint velocities, ns slacks,
 ///   minimize 1/2 reg |qd|^2 + 1/2 lambda |s|^2  s.t.  J qd - s = b,  -qd_max <= qd <= qd_max,

@@ -8,11 +8,11 @@
 int main() {
   using examples::Panda;
   const Panda panda = examples::make_panda();
-  Panda::Data data(panda);   // preallocated workspace, fixed size
+  Panda::Data data(panda);  // preallocated workspace, fixed size
   const auto flange = panda.frame_index("flange");
 
   Panda::Vector q, dq, ddq;
-  q << 0.0, -0.785, 0.0, -2.356, 0.0, 1.571, 0.785;   // the usual "ready" posture
+  q << 0.0, -0.785, 0.0, -2.356, 0.0, 1.571, 0.785;  // the usual "ready" posture
   dq << 0.1, -0.2, 0.3, 0.1, -0.1, 0.2, 0.5;
   ddq << 0.5, 0.1, -0.2, 0.3, 0.0, -0.4, 0.2;
 
@@ -28,7 +28,10 @@ int main() {
   std::cout << "flange position (m): " << world_T_flange.p.transpose().format(Eigen::IOFormat(5)) << "\n";
   std::cout << "flange rotation:\n" << world_T_flange.R.format(fmt) << "\n";
   std::cout << "flange twist [w; v] = J dq: " << (J[0] * dq).transpose().format(Eigen::IOFormat(5)) << "\n";
-  std::cout << "J:\n" << J[0].format(fmt) << "\nJ-dot:\n" << J[1].format(fmt) << "\nJ-ddot:\n" << J[2].format(fmt) << "\n";
+  std::cout << "J:\n"
+            << J[0].format(fmt) << "\nJ-dot:\n"
+            << J[1].format(fmt) << "\nJ-ddot:\n"
+            << J[2].format(fmt) << "\n";
 
   // a consistency check any reader can run: the frame acceleration from the FK
   // equals J ddq + J-dot dq

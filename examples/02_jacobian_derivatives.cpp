@@ -64,7 +64,7 @@ predik::KinematicTree<double> make_torso() {
 
 int main() {
   const predik::KinematicTree<double> tree = make_torso();
-  predik::KinematicTree<double>::Data data(tree);   // sized once; the algorithms do not allocate
+  predik::KinematicTree<double>::Data data(tree);  // sized once; the algorithms do not allocate
   std::cout << "coordinates (" << tree.nv() << "):";
   for (const auto& n : tree.joint_names()) std::cout << " " << n;
   std::cout << "\n";
@@ -76,7 +76,7 @@ int main() {
     ddq[i] = 0.2 * std::sin(3.0 * i);
     dddq[i] = 0.1 * std::cos(0.5 * i);
   }
-  predik::forward_kinematics(tree, data, q, dq, ddq, dddq);   // three derivatives: Jacobians up to J-dddot
+  predik::forward_kinematics(tree, data, q, dq, ddq, dddq);  // three derivatives: Jacobians up to J-dddot
 
   const Eigen::IOFormat fmt(4, 0, "  ", "\n", "  [", "]");
   for (const char* frame : {"left_hand", "finger2"}) {

@@ -27,8 +27,9 @@ inline Panda make_panda() {
   Panda panda(Panda::Placements{mdh(0, 0.333, 0), mdh(0, 0, -h), mdh(0, 0.316, h), mdh(0.0825, 0, h),
                                 mdh(-0.0825, 0.384, -h), mdh(0, 0, h), mdh(0.088, 0, h)});
   panda.add_frame("flange", 6, predik::Transform<double>::Translation({0, 0, 0.107}));
-  panda.set_position_limits((Eigen::Matrix<double, 7, 1>() << -2.8973, -1.7628, -2.8973, -3.0718, -2.8973, -0.0175, -2.8973).finished(),
-                            (Eigen::Matrix<double, 7, 1>() << 2.8973, 1.7628, 2.8973, -0.0698, 2.8973, 3.7525, 2.8973).finished());
+  panda.set_position_limits(
+      (Eigen::Matrix<double, 7, 1>() << -2.8973, -1.7628, -2.8973, -3.0718, -2.8973, -0.0175, -2.8973).finished(),
+      (Eigen::Matrix<double, 7, 1>() << 2.8973, 1.7628, 2.8973, -0.0698, 2.8973, 3.7525, 2.8973).finished());
   panda.set_velocity_limit((Eigen::Matrix<double, 7, 1>() << 2.175, 2.175, 2.175, 2.175, 2.61, 2.61, 2.61).finished());
   return panda;
 }

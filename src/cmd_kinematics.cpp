@@ -32,7 +32,7 @@ constexpr int kMaxCliOrder = kMaxDerivativeOrder;
 struct KinematicsOptions {
   std::string urdf;
   std::string frame;
-  std::array<std::string, kMaxCliOrder + 1> values;   ///< --q, --dq, --ddq, --dddq, --ddddq as given
+  std::array<std::string, kMaxCliOrder + 1> values;  ///< --q, --dq, --ddq, --dddq, --ddddq as given
   int order = 2;
 };
 
@@ -61,7 +61,8 @@ Eigen::VectorXd parse_values(const std::string& text, const char* option, Eigen:
       throw Error(std::string(option) + " value " + std::to_string(values.size() + 1) + " '" + token +
                   "' is not a number (in \"" + text + "\")");
     if (!std::isfinite(x))
-      throw Error(std::string(option) + " value " + std::to_string(values.size() + 1) + " '" + token + "' is not finite");
+      throw Error(std::string(option) + " value " + std::to_string(values.size() + 1) + " '" + token +
+                  "' is not finite");
     values.push_back(x);
     if (comma == std::string::npos) break;
     start = comma + 1;
@@ -156,13 +157,14 @@ void add_kinematics_command(CLI::App& app) {
   sub->add_option("--ddq", opts->values[2], "joint accelerations (default 0)");
   sub->add_option("--dddq", opts->values[3], "joint jerks (default 0)");
   sub->add_option("--ddddq", opts->values[4], "joint snaps (default 0)");
-  sub->add_option("--order", opts->order, "highest time derivative K of J to print (0.." +
-                                              std::to_string(kMaxCliOrder) + ", default 2)");
+  sub->add_option("--order", opts->order,
+                  "highest time derivative K of J to print (0.." + std::to_string(kMaxCliOrder) + ", default 2)");
   sub->callback([opts] { run_kinematics(*opts); });
 #else
   CLI::App* sub = app.add_subcommand("kinematics", "(unavailable: predik was built without urdfdom)");
   sub->allow_extras();
-  sub->callback([] { throw Error("the kinematics command needs URDF support; rebuild with urdfdom (-Durdf=enabled)"); });
+  sub->callback(
+      [] { throw Error("the kinematics command needs URDF support; rebuild with urdfdom (-Durdf=enabled)"); });
 #endif
 }
 

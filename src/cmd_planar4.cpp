@@ -70,10 +70,14 @@ void write_csv(const Run& r, const std::string& path) {
 
 std::string title_of(Method m) {
   switch (m) {
-    case Method::standard: return "standard IK (Eq. 1-2)";
-    case Method::explicit_step: return "explicit next-step IK (baseline [10])";
-    case Method::newmark: return "predictive IK, Newmark-beta";
-    case Method::bspline: return "predictive IK, cubic B-spline (N_B = 5, N = 8)";
+    case Method::standard:
+      return "standard IK (Eq. 1-2)";
+    case Method::explicit_step:
+      return "explicit next-step IK (baseline [10])";
+    case Method::newmark:
+      return "predictive IK, Newmark-beta";
+    case Method::bspline:
+      return "predictive IK, cubic B-spline (N_B = 5, N = 8)";
   }
   return "";
 }
@@ -93,14 +97,20 @@ void plot_method(const std::string& dir, Method m, const Options& o) {
                    o.w_vel, m == Method::standard ? 0.0 : o.w_acc)
     << "set xlabel 'time t (s)'\n"
     << "set title 'tracking error e = r - p'\nset ylabel 'error (m)'\n"
-    << "plot '" << dir << "/" << name << ".csv' every ::1 using 1:2 with lines lw 2 title 'e_x', '' every ::1 using 1:3 with lines lw 2 title 'e_y'\n"
+    << "plot '" << dir << "/" << name
+    << ".csv' every ::1 using 1:2 with lines lw 2 title 'e_x', '' every ::1 using 1:3 with lines lw 2 title 'e_y'\n"
     << "set title 'joint velocities (limit +-" << o.velocity_limit << " rad/s dashed)'\nset ylabel 'velocity (rad/s)'\n"
     << fmt::format("set yrange [-{0}:{0}]\n", 1.25 * o.velocity_limit)
-    << fmt::format("plot {0} with lines dt 2 lc 'black' notitle, -{0} with lines dt 2 lc 'black' notitle", o.velocity_limit);
-  for (int i = 0; i < 4; ++i) f << ", '" << dir << "/" << name << ".csv' every ::1 using 1:" << 8 + i << " with lines lw 1.5 title 'dq" << i + 1 << "'";
+    << fmt::format("plot {0} with lines dt 2 lc 'black' notitle, -{0} with lines dt 2 lc 'black' notitle",
+                   o.velocity_limit);
+  for (int i = 0; i < 4; ++i)
+    f << ", '" << dir << "/" << name << ".csv' every ::1 using 1:" << 8 + i << " with lines lw 1.5 title 'dq" << i + 1
+      << "'";
   f << "\nset autoscale y\n"
     << "set title 'joint accelerations'\nset ylabel 'acceleration (rad/s^2)'\nplot ";
-  for (int i = 0; i < 4; ++i) f << (i ? ", " : "") << "'" << dir << "/" << name << ".csv' every ::1 using 1:" << 12 + i << " with lines lw 1.5 title 'ddq" << i + 1 << "'";
+  for (int i = 0; i < 4; ++i)
+    f << (i ? ", " : "") << "'" << dir << "/" << name << ".csv' every ::1 using 1:" << 12 + i
+      << " with lines lw 1.5 title 'ddq" << i + 1 << "'";
   f << "\nunset multiplot\n";
   f.close();
   run_gnuplot(script);
@@ -115,30 +125,37 @@ void plot_comparison(const std::string& dir, const std::vector<Method>& methods)
     << "set multiplot layout 1,3 title 'planar 4-DoF arm: all methods' font 'Sans,12'\n"
     << "set title 'tracking error norm |e|'\nset ylabel '|e| (m)'\nset logscale y\nset format y '10^{%L}'\nplot ";
   for (std::size_t k = 0; k < methods.size(); ++k)
-    f << (k ? ", " : "") << "'" << dir << "/" << method_name(methods[k]) << ".csv' every ::1 using 1:(sqrt($2**2+$3**2)+1e-9) with lines lw 1.5 title '" << method_name(methods[k]) << "'";
+    f << (k ? ", " : "") << "'" << dir << "/" << method_name(methods[k])
+      << ".csv' every ::1 using 1:(sqrt($2**2+$3**2)+1e-9) with lines lw 1.5 title '" << method_name(methods[k]) << "'";
   f << "\nset title 'velocity of joint 2'\nset ylabel 'dq2 (rad/s)'\nunset logscale y\nset format y '%g'\nplot ";
   for (std::size_t k = 0; k < methods.size(); ++k)
-    f << (k ? ", " : "") << "'" << dir << "/" << method_name(methods[k]) << ".csv' every ::1 using 1:9 with lines lw 1.5 title '" << method_name(methods[k]) << "'";
+    f << (k ? ", " : "") << "'" << dir << "/" << method_name(methods[k])
+      << ".csv' every ::1 using 1:9 with lines lw 1.5 title '" << method_name(methods[k]) << "'";
   f << "\nmax2(a,b) = (a > b ? a : b)\namax(a,b,c,d) = max2(max2(abs(a),abs(b)),max2(abs(c),abs(d)))\n"
-    << "set title 'largest joint acceleration max_i |ddq_i|'\nset ylabel 'max_i |ddq_i| (rad/s^2)'\nset logscale y\nset format y '10^{%L}'\nplot ";
+    << "set title 'largest joint acceleration max_i |ddq_i|'\nset ylabel 'max_i |ddq_i| (rad/s^2)'\nset logscale "
+       "y\nset format y '10^{%L}'\nplot ";
   for (std::size_t k = 0; k < methods.size(); ++k)
-    f << (k ? ", " : "") << "'" << dir << "/" << method_name(methods[k]) << ".csv' every ::1 using 1:(amax($12,$13,$14,$15)+1e-6) with lines lw 1.5 title '" << method_name(methods[k]) << "'";
+    f << (k ? ", " : "") << "'" << dir << "/" << method_name(methods[k])
+      << ".csv' every ::1 using 1:(amax($12,$13,$14,$15)+1e-6) with lines lw 1.5 title '" << method_name(methods[k])
+      << "'";
   f << "\nunset multiplot\n";
   f.close();
   run_gnuplot(script);
 }
 
 std::string metrics_header() {
-  return "| method | max \\|e\\| for t >= 2 s (m) | max \\|e\\| for 2 s <= t <= 3.9 s (m) | max \\|e\\| (m) | TV of qdot (rad/s) | sign changes of dqdot | RMS qddot (rad/s^2) | peak \\|qddot\\| (rad/s^2) | max \\|qdot\\| (rad/s) | median step (us) | status |\n"
+  return "| method | max \\|e\\| for t >= 2 s (m) | max \\|e\\| for 2 s <= t <= 3.9 s (m) | max \\|e\\| (m) | TV of "
+         "qdot (rad/s) | sign changes of dqdot | RMS qddot (rad/s^2) | peak \\|qddot\\| (rad/s^2) | max \\|qdot\\| "
+         "(rad/s) | median step (us) | status |\n"
          "|---|---|---|---|---|---|---|---|---|---|---|\n";
 }
 
 std::string metrics_row(const std::string& label, const Run& r, const Metrics& m) {
   std::string status(to_string(r.status));
   if (r.failed_step >= 0) status += fmt::format(" at step {}", r.failed_step);
-  return fmt::format("| {} | {:.4g} | {:.4g} | {:.4g} | {:.4g} | {} | {:.4g} | {:.4g} | {:.6f} | {:.1f} | {} |\n", label,
-                     m.max_error_after_2s, m.max_error_mid, m.max_error, m.velocity_tv, m.velocity_sign_changes, m.acc_rms, m.acc_peak,
-                     m.max_velocity, m.median_step_us, status);
+  return fmt::format("| {} | {:.4g} | {:.4g} | {:.4g} | {:.4g} | {} | {:.4g} | {:.4g} | {:.6f} | {:.1f} | {} |\n",
+                     label, m.max_error_after_2s, m.max_error_mid, m.max_error, m.velocity_tv, m.velocity_sign_changes,
+                     m.acc_rms, m.acc_peak, m.max_velocity, m.median_step_us, status);
 }
 
 void run_main(const Args& a) {
@@ -152,9 +169,10 @@ void run_main(const Args& a) {
   }
   ensure_dir(a.out);
   std::string md = "# planar4 metrics\n\n";
-  md += fmt::format("Defaults of the issue unless overridden: K = {:g}, lambda = {:g}, Q_qdot = {:g} I, Q_qddot = {:g} I, "
-                    "beta = {:g}, gamma = {:g}, N_B = 5, h = {:g} s, N = 8, dt = {:g} s, {} steps.\n\n",
-                    a.o.K, a.o.lambda, a.o.w_vel, a.o.w_acc, a.o.beta, a.o.gamma, a.o.h, a.o.dt, a.o.steps);
+  md += fmt::format(
+      "Defaults of the issue unless overridden: K = {:g}, lambda = {:g}, Q_qdot = {:g} I, Q_qddot = {:g} I, "
+      "beta = {:g}, gamma = {:g}, N_B = 5, h = {:g} s, N = 8, dt = {:g} s, {} steps.\n\n",
+      a.o.K, a.o.lambda, a.o.w_vel, a.o.w_acc, a.o.beta, a.o.gamma, a.o.h, a.o.dt, a.o.steps);
   md += metrics_header();
   for (Method m : methods) {
     const Run r = run(m, a.o);
@@ -163,14 +181,19 @@ void run_main(const Args& a) {
     write_csv(r, csv);
     plot_method(a.out, m, a.o);
     md += metrics_row(method_name(m), r, mt);
-    std::printf("%-9s max|e|(t>=2s) = %.4g m, TV(qdot) = %.4g, RMS qddot = %.4g, peak |qddot| = %.4g, max|qdot| = %.6f, median step = %.1f us%s\n",
-                method_name(m), mt.max_error_after_2s, mt.velocity_tv, mt.acc_rms, mt.acc_peak, mt.max_velocity,
-                mt.median_step_us, r.status == QpStatus::optimal ? "" : (" [" + std::string(to_string(r.status)) + "]").c_str());
+    std::printf(
+        "%-9s max|e|(t>=2s) = %.4g m, TV(qdot) = %.4g, RMS qddot = %.4g, peak |qddot| = %.4g, max|qdot| = %.6f, median "
+        "step = %.1f us%s\n",
+        method_name(m), mt.max_error_after_2s, mt.velocity_tv, mt.acc_rms, mt.acc_peak, mt.max_velocity,
+        mt.median_step_us,
+        r.status == QpStatus::optimal ? "" : (" [" + std::string(to_string(r.status)) + "]").c_str());
   }
   if (methods.size() > 1) plot_comparison(a.out, methods);
-  md += "\nMetrics: |e| = |r(t_{k+1}) - p(q_{k+1})|; TV = sum_k sum_i |qdot_{k+1,i} - qdot_{k,i}| with qdot_0 = 0; "
-        "sign changes count k, i where qdot_{k+1,i} - qdot_{k,i} changes sign (chattering); RMS over all rows and joints; "
-        "step time = one ik.step() (kinematics, assembly, solve) on this machine.\n";
+  md +=
+      "\nMetrics: |e| = |r(t_{k+1}) - p(q_{k+1})|; TV = sum_k sum_i |qdot_{k+1,i} - qdot_{k,i}| with qdot_0 = 0; "
+      "sign changes count k, i where qdot_{k+1,i} - qdot_{k,i} changes sign (chattering); RMS over all rows and "
+      "joints; "
+      "step time = one ik.step() (kinematics, assembly, solve) on this machine.\n";
   auto f = open_out(a.out + "/metrics.md");
   f << md;
 }
@@ -186,11 +209,13 @@ void run_study(const Args& a) {
   {
     auto csv = open_out(dir + "/study.csv");
     csv << "method,K,w_acc,max_err_after_2s,max_err_2_to_3.9s,velocity_tv,acc_rms,acc_peak,max_velocity,status\n";
-    std::string md = "| method | K | Q_qddot | max \\|e\\| t>=2 s (m) | max \\|e\\| 2-3.9 s (m) | TV qdot | RMS qddot | peak \\|qddot\\| | max \\|qdot\\| | status |\n|---|---|---|---|---|---|---|---|---|---|\n";
+    std::string md =
+        "| method | K | Q_qddot | max \\|e\\| t>=2 s (m) | max \\|e\\| 2-3.9 s (m) | TV qdot | RMS qddot | peak "
+        "\\|qddot\\| | max \\|qdot\\| | status |\n|---|---|---|---|---|---|---|---|---|---|\n";
     for (Method m : all_methods)
       for (double K : Ks)
         for (double w : Ws) {
-          if (m == Method::standard && w != Ws[0]) continue;   // the standard IK has no Q_qddot
+          if (m == Method::standard && w != Ws[0]) continue;  // the standard IK has no Q_qddot
           Options o = a.o;
           o.K = K;
           o.w_acc = w;
@@ -199,22 +224,26 @@ void run_study(const Args& a) {
           std::string status(to_string(r.status));
           if (r.failed_step >= 0) status += fmt::format(" at step {}", r.failed_step);
           {
-            std::ofstream dat(fmt::format("{}/study_{}_{:g}.dat", dir, method_name(m), w), K == Ks[0] ? std::ios::trunc : std::ios::app);
-            dat << fmt::format("{:g} {:.6g} {:.6g} {:.6g} {:.6g} {:.6g}\n", K, mt.max_error_after_2s, mt.velocity_tv, mt.acc_rms,
-                               mt.acc_peak, mt.max_error_mid);
+            std::ofstream dat(fmt::format("{}/study_{}_{:g}.dat", dir, method_name(m), w),
+                              K == Ks[0] ? std::ios::trunc : std::ios::app);
+            dat << fmt::format("{:g} {:.6g} {:.6g} {:.6g} {:.6g} {:.6g}\n", K, mt.max_error_after_2s, mt.velocity_tv,
+                               mt.acc_rms, mt.acc_peak, mt.max_error_mid);
           }
           csv << fmt::format("{},{:g},{:g},{:.6g},{:.6g},{:.6g},{:.6g},{:.6g},{:.9f},{}\n", method_name(m), K, w,
-                             mt.max_error_after_2s, mt.max_error_mid, mt.velocity_tv, mt.acc_rms, mt.acc_peak, mt.max_velocity, status);
-          md += fmt::format("| {} | {:g} | {} | {:.4g} | {:.4g} | {:.4g} | {:.4g} | {:.4g} | {:.6f} | {} |\n", method_name(m), K,
-                            m == Method::standard ? std::string("-") : fmt::format("{:g}", w), mt.max_error_after_2s, mt.max_error_mid,
-                            mt.velocity_tv, mt.acc_rms, mt.acc_peak, mt.max_velocity, status);
+                             mt.max_error_after_2s, mt.max_error_mid, mt.velocity_tv, mt.acc_rms, mt.acc_peak,
+                             mt.max_velocity, status);
+          md += fmt::format("| {} | {:g} | {} | {:.4g} | {:.4g} | {:.4g} | {:.4g} | {:.4g} | {:.6f} | {} |\n",
+                            method_name(m), K, m == Method::standard ? std::string("-") : fmt::format("{:g}", w),
+                            mt.max_error_after_2s, mt.max_error_mid, mt.velocity_tv, mt.acc_rms, mt.acc_peak,
+                            mt.max_velocity, status);
         }
     auto f = open_out(dir + "/study.md");
     f << md;
     const std::string script = dir + "/study.gp";
     auto g = open_out(script);
     g << "set terminal pngcairo size 1500,520 font 'Sans,10'\nset output '" << dir << "/study.png'\n"
-      << "set datafile separator whitespace\nset grid\nset logscale xy\nset format y '10^{%L}'\nset key outside right\nset xlabel 'gain K (1/s)'\n"
+      << "set datafile separator whitespace\nset grid\nset logscale xy\nset format y '10^{%L}'\nset key outside "
+         "right\nset xlabel 'gain K (1/s)'\n"
       << "set multiplot layout 1,2 title 'parameter study: K x Q_qddot (planar arm)' font 'Sans,12'\n"
       << "set title 'max tracking error for t >= 2 s'\nset ylabel 'max |e| (m)'\nplot ";
     auto series = [&](int col) {
@@ -223,15 +252,16 @@ void run_study(const Args& a) {
       for (Method m : all_methods)
         for (double w : Ws) {
           if (m == Method::standard && w != Ws[0]) continue;
-          const std::string label = m == Method::standard ? std::string("standard") : fmt::format("{} Q_qddot={:g}", method_name(m), w);
+          const std::string label =
+              m == Method::standard ? std::string("standard") : fmt::format("{} Q_qddot={:g}", method_name(m), w);
           const std::string file = fmt::format("{}/study_{}_{:g}.dat", dir, method_name(m), w);
           s += fmt::format("{}'{}' using 1:{} with linespoints lw 1.5 title '{}'", first ? "" : ", ", file, col, label);
           first = false;
         }
       return s;
     };
-    g << series(2) << "\nset title 'total variation of joint velocities'\nset ylabel 'TV qdot (rad/s)'\nplot " << series(3)
-      << "\nunset multiplot\n";
+    g << series(2) << "\nset title 'total variation of joint velocities'\nset ylabel 'TV qdot (rad/s)'\nplot "
+      << series(3) << "\nunset multiplot\n";
     g.close();
     run_gnuplot(script);
   }
@@ -259,7 +289,8 @@ void run_study(const Args& a) {
     const auto tip = chain.frame_index("tip");
     auto csv = open_out(dir + "/jacobian_accuracy.csv");
     csv << "tau,run,frozen_median,first_median,second_median,frozen_max,first_max,second_max\n";
-    const JacobianPrediction ps[] = {JacobianPrediction::frozen, JacobianPrediction::first_order, JacobianPrediction::second_order};
+    const JacobianPrediction ps[] = {JacobianPrediction::frozen, JacobianPrediction::first_order,
+                                     JacobianPrediction::second_order};
     for (Method m : {Method::newmark, Method::bspline}) {
       const Run r = run(m, o);
       // Start instants every 0.05 s along the 4 s run; prediction times tau = j dt up to 0.4 s.
@@ -288,8 +319,8 @@ void run_study(const Args& a) {
           med[p] = v[v.size() / 2];
           mx[p] = *std::max_element(v.begin(), v.end());
         }
-        csv << fmt::format("{:.4f},{},{:.6e},{:.6e},{:.6e},{:.6e},{:.6e},{:.6e}\n", j * o.dt, method_name(m), med[0], med[1],
-                           med[2], mx[0], mx[1], mx[2]);
+        csv << fmt::format("{:.4f},{},{:.6e},{:.6e},{:.6e},{:.6e},{:.6e},{:.6e}\n", j * o.dt, method_name(m), med[0],
+                           med[1], med[2], mx[0], mx[1], mx[2]);
       }
     }
     csv.close();
@@ -298,25 +329,30 @@ void run_study(const Args& a) {
     const std::string f = dir + "/jacobian_accuracy.csv";
     g << "set terminal pngcairo size 1400,520 font 'Sans,10'\nset output '" << dir << "/jacobian_accuracy.png'\n"
       << "set datafile separator ','\nset grid\nset logscale xy\nset key bottom right box opaque\n"
-      << "set xlabel 'prediction time tau (s)'\nset ylabel '|Jhat(tau) - J(q(t+tau))|_F (Frobenius)' noenhanced\nset format y '10^{%L}'\n"
-      << "set multiplot layout 1,2 title 'future Jacobian (Eq. 7) against the Jacobian actually reached, planar arm, start times every 0.05 s' font 'Sans,12'\n";
+      << "set xlabel 'prediction time tau (s)'\nset ylabel '|Jhat(tau) - J(q(t+tau))|_F (Frobenius)' noenhanced\nset "
+         "format y '10^{%L}'\n"
+      << "set multiplot layout 1,2 title 'future Jacobian (Eq. 7) against the Jacobian actually reached, planar arm, "
+         "start times every 0.05 s' font 'Sans,12'\n";
     for (const char* runname : {"newmark", "bspline"}) {
       g << "set title 'along the " << runname << " run: median (solid) and max (dashed) over start times'\nplot ";
       const char* names[3] = {"frozen", "first order", "second order"};
       for (int p = 0; p < 3; ++p) {
-        g << (p ? ", " : "") << "'" << f << "' using 1:(strcol(2) eq '" << runname << "' ? $" << 3 + p << " : NaN) with linespoints lc " << p + 1
-          << " pt 7 ps 0.5 title '" << names[p] << " (median)', '' using 1:(strcol(2) eq '" << runname << "' ? $" << 6 + p
-          << " : NaN) with lines dt 2 lc " << p + 1 << " title '" << names[p] << " (max)'";
+        g << (p ? ", " : "") << "'" << f << "' using 1:(strcol(2) eq '" << runname << "' ? $" << 3 + p
+          << " : NaN) with linespoints lc " << p + 1 << " pt 7 ps 0.5 title '" << names[p]
+          << " (median)', '' using 1:(strcol(2) eq '" << runname << "' ? $" << 6 + p << " : NaN) with lines dt 2 lc "
+          << p + 1 << " title '" << names[p] << " (max)'";
       }
-      g << ", '' using 1:(strcol(2) eq '" << runname << "' ? 2*$1 : NaN) with lines lc 'gray' dt 3 title 'slope 1', '' using 1:(strcol(2) eq '"
-        << runname << "' ? 2*$1**2 : NaN) with lines lc 'gray' dt 4 title 'slope 2', '' using 1:(strcol(2) eq '" << runname
+      g << ", '' using 1:(strcol(2) eq '" << runname
+        << "' ? 2*$1 : NaN) with lines lc 'gray' dt 3 title 'slope 1', '' using 1:(strcol(2) eq '" << runname
+        << "' ? 2*$1**2 : NaN) with lines lc 'gray' dt 4 title 'slope 2', '' using 1:(strcol(2) eq '" << runname
         << "' ? 2*$1**3 : NaN) with lines lc 'gray' dt 5 title 'slope 3'\n";
     }
     g << "unset multiplot\n";
     g.close();
     run_gnuplot(script);
   }
-  std::printf("wrote %s/study.{csv,md,png}, %s/ablation.md, %s/jacobian_accuracy.{csv,png}\n", dir.c_str(), dir.c_str(), dir.c_str());
+  std::printf("wrote %s/study.{csv,md,png}, %s/ablation.md, %s/jacobian_accuracy.{csv,png}\n", dir.c_str(), dir.c_str(),
+              dir.c_str());
 }
 
 }  // namespace
@@ -338,7 +374,8 @@ void add_planar4_command(CLI::App& app) {
   sub->callback([args] {
     const Args& a = *args;
     auto positive = [](double v, const char* name) {
-      if (!(v > 0) || !std::isfinite(v)) throw Error(fmt::format("planar4: {} must be a positive number, got {:g}", name, v));
+      if (!(v > 0) || !std::isfinite(v))
+        throw Error(fmt::format("planar4: {} must be a positive number, got {:g}", name, v));
     };
     auto nonneg = [](double v, const char* name) {
       if (!(v >= 0) || !std::isfinite(v)) throw Error(fmt::format("planar4: {} must be >= 0, got {:g}", name, v));

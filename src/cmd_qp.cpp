@@ -31,12 +31,16 @@ nlohmann::json run_solver(Solver& solver, const QpJsonFile& f) {
   nlohmann::json out;
   out["status"] = std::string(to_string(st));
   const double obj = result.objective + f.r;
-  if (std::isfinite(obj)) out["objective"] = obj;
-  else out["objective"] = nullptr;
+  if (std::isfinite(obj))
+    out["objective"] = obj;
+  else
+    out["objective"] = nullptr;
   nlohmann::json x = nlohmann::json::array();
   for (Eigen::Index i = 0; i < result.x.size(); ++i) {
-    if (std::isfinite(result.x(i))) x.push_back(result.x(i));
-    else x.push_back(nullptr);
+    if (std::isfinite(result.x(i)))
+      x.push_back(result.x(i));
+    else
+      x.push_back(nullptr);
   }
   out["x"] = x;
   out["iterations"] = result.iterations;

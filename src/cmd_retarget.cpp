@@ -94,8 +94,8 @@ std::string metrics_row(const std::string& label, const RetargetMetrics& m) {
       << f.rotation_rms * 180 / std::numbers::pi << " / " << f.rotation_max * 180 / std::numbers::pi;
   s.precision(1);
   s << " | " << m.acceleration_rms << " / " << m.acceleration_peak << " | " << m.jerk_rms << " / " << m.jerk_peak
-    << " | " << m.limit_violations() << " | " << m.failed_steps << " | " << m.step_median_us << " / "
-    << m.step_mean_us << " |\n";
+    << " | " << m.limit_violations() << " | " << m.failed_steps << " | " << m.step_median_us << " / " << m.step_mean_us
+    << " |\n";
   return s.str();
 }
 
@@ -121,7 +121,8 @@ void write_snapshots(const KinematicTree<double>& robot, const RetargetResult& r
   std::vector<StickSnapshot> shots;
   const std::size_t rows = r.t.size();
   for (int i = 0; i < count; ++i) {
-    const std::size_t k = count == 1 ? 0 : (rows - 1) * static_cast<std::size_t>(i) / static_cast<std::size_t>(count - 1);
+    const std::size_t k =
+        count == 1 ? 0 : (rows - 1) * static_cast<std::size_t>(i) / static_cast<std::size_t>(count - 1);
     StickSnapshot s;
     s.t = r.t[k];
     forward_kinematics(robot, data, r.q.row(static_cast<Eigen::Index>(k)).transpose().eval());
@@ -150,8 +151,7 @@ void run_retarget(const RetargetArgs& a) {
   for (const auto& name : motion.frames) {
     bool found = false;
     for (const auto& link : robot.links()) found = found || link.name == name;
-    if (!found)
-      throw Error(a.targets + ": target frame '" + name + "' is not a link of the robot in " + a.urdf);
+    if (!found) throw Error(a.targets + ": target frame '" + name + "' is not a link of the robot in " + a.urdf);
   }
   const ResampledMotion targets = resample(motion, o.dt);
   std::filesystem::create_directories(a.out);
@@ -176,8 +176,8 @@ void run_retarget(const RetargetArgs& a) {
   if (!md) throw Error("cannot write '" + a.out + "/metrics.md'");
   md << "# Retargeting metrics\n\n"
      << "- robot: `" << a.urdf << "` (" << robot.nv() << " joints); targets: `" << a.targets << "` ("
-     << motion.sample_count() << " samples over " << motion.t.back() - motion.t.front() << " s, resampled at dt = "
-     << o.dt << " s: " << targets.step_count() << " steps)\n"
+     << motion.sample_count() << " samples over " << motion.t.back() - motion.t.front()
+     << " s, resampled at dt = " << o.dt << " s: " << targets.step_count() << " steps)\n"
      << "- tasks: " << a.tasks << " of";
   for (const auto& f : motion.frames) md << " `" << f << "`";
   md << "; K = " << o.gain << ", lambda = " << o.slack_weight << ", Q_qdot = " << o.velocity_weight
@@ -203,8 +203,10 @@ void run_retarget(const RetargetArgs& a) {
       std::fprintf(stderr, "predik retarget: warning: gnuplot failed or is missing; script left in %s\n", vel.c_str());
     write_snapshots(robot, main_run, targets, a.out, a.snapshots, true);
   }
-  std::printf("%s", (metrics_header(main_metrics) + (standard_metrics ? metrics_row("standard", *standard_metrics) : "") +
-                     metrics_row(to_string(o.method), main_metrics)).c_str());
+  std::printf("%s",
+              (metrics_header(main_metrics) + (standard_metrics ? metrics_row("standard", *standard_metrics) : "") +
+               metrics_row(to_string(o.method), main_metrics))
+                  .c_str());
   std::printf("peak acceleration: %s at t = %g s\n", main_run.joint_names[main_metrics.acceleration_peak_joint].c_str(),
               main_metrics.acceleration_peak_time);
   if (main_metrics.limit_violations() != 0)
@@ -216,8 +218,7 @@ void run_retarget(const RetargetArgs& a) {
 void add_retarget_commands(CLI::App& app) {
   auto args = std::make_shared<ValveDemoArgs>();
   CLI::App* demo = app.add_subcommand(
-      "valve-demo",
-      "Write a seeded synthetic valve-opening motion (two hands turning a wheel) as a target-motion CSV");
+      "valve-demo", "Write a seeded synthetic valve-opening motion (two hands turning a wheel) as a target-motion CSV");
   demo->add_option("--out", args->out, "output CSV file")->required();
   demo->add_option("--frames", args->frames, "LEFT,RIGHT hand frame names")->capture_default_str();
   demo->add_option("--center", args->center,
@@ -228,30 +229,35 @@ void add_retarget_commands(CLI::App& app) {
   demo->add_option("--duration", args->options.duration, "duration, s")->capture_default_str();
   demo->add_option("--rate", args->options.rate, "sample rate, Hz")->capture_default_str();
   demo->add_option("--noise-pos", args->options.noise_pos, "position noise std per axis, m")->capture_default_str();
-  demo->add_option("--noise-rot", args->options.noise_rot_deg, "rotation noise std per axis, deg")->capture_default_str();
+  demo->add_option("--noise-rot", args->options.noise_rot_deg, "rotation noise std per axis, deg")
+      ->capture_default_str();
   demo->add_option("--seed", args->options.seed, "random seed (std::mt19937_64)")->capture_default_str();
   demo->callback([args] { run_valve_demo(*args); });
 
   auto ra = std::make_shared<RetargetArgs>();
   CLI::App* rt = app.add_subcommand(
-      "retarget", "Convert a target-motion CSV (hand poses) into joint trajectories of a URDF robot with the predictive IK");
+      "retarget",
+      "Convert a target-motion CSV (hand poses) into joint trajectories of a URDF robot with the predictive IK");
   rt->add_option("--urdf", ra->urdf, "robot description")->required();
-  rt->add_option("--targets", ra->targets, "target-motion CSV (t, then F.px..F.qz per frame F, a link name)")->required();
+  rt->add_option("--targets", ra->targets, "target-motion CSV (t, then F.px..F.qz per frame F, a link name)")
+      ->required();
   rt->add_option("--method", ra->method, "standard | newmark | bspline")->capture_default_str();
   rt->add_option("--tasks", ra->tasks, "position | pose")->capture_default_str();
   rt->add_option("--out", ra->out, "output directory")->capture_default_str();
   rt->add_option("--dt", ra->options.dt, "IK time step, s")->capture_default_str();
   rt->add_option("--gain", ra->options.gain, "K of the error dynamics, 1/s")->capture_default_str();
   rt->add_option("--slack-weight", ra->options.slack_weight, "lambda of the position rows")->capture_default_str();
-  rt->add_option("--orientation-length", ra->options.orientation_length,
-                 "L (m): orientation rows get lambda L^2")->capture_default_str();
+  rt->add_option("--orientation-length", ra->options.orientation_length, "L (m): orientation rows get lambda L^2")
+      ->capture_default_str();
   rt->add_option("--vel-weight", ra->options.velocity_weight, "Q_qdot = w I")->capture_default_str();
   rt->add_option("--acc-weight", ra->options.acceleration_weight, "Q_qddot = w I")->capture_default_str();
-  rt->add_option("--posture-weight", ra->options.posture_weight, "Q_q = w I towards the initial posture")->capture_default_str();
+  rt->add_option("--posture-weight", ra->options.posture_weight, "Q_q = w I towards the initial posture")
+      ->capture_default_str();
   rt->add_option("--acc-limit", ra->options.acceleration_limit, "acceleration limit for joints without one, rad/s^2")
       ->capture_default_str();
   rt->add_option("--knot-spacing", ra->options.knot_spacing, "B-spline h, s")->capture_default_str();
-  rt->add_option("--pre-roll", ra->options.pre_roll, "s of standard IK onto the first target before t0")->capture_default_str();
+  rt->add_option("--pre-roll", ra->options.pre_roll, "s of standard IK onto the first target before t0")
+      ->capture_default_str();
   rt->add_option("--snapshots", ra->snapshots, "number of posture snapshots")->capture_default_str();
   rt->add_flag("!--no-compare", ra->compare, "do not also run the standard IK for the comparison");
   rt->add_flag("!--no-plots", ra->plots, "do not write or render the figures");

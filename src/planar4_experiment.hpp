@@ -30,10 +30,14 @@ inline constexpr Method all_methods[] = {Method::standard, Method::explicit_step
 
 inline const char* method_name(Method m) {
   switch (m) {
-    case Method::standard: return "standard";
-    case Method::explicit_step: return "explicit";
-    case Method::newmark: return "newmark";
-    case Method::bspline: return "bspline";
+    case Method::standard:
+      return "standard";
+    case Method::explicit_step:
+      return "explicit";
+    case Method::newmark:
+      return "newmark";
+    case Method::bspline:
+      return "bspline";
   }
   return "?";
 }
@@ -47,16 +51,16 @@ inline std::optional<Method> parse_method(const std::string& s) {
 struct Options {
   double K = 10.0;
   double lambda = 1000.0;
-  double w_vel = 1e-3;     ///< Q_qdot = w_vel I
-  double w_acc = 1e-4;     ///< Q_qddot = w_acc I (not used by the standard method)
+  double w_vel = 1e-3;  ///< Q_qdot = w_vel I
+  double w_acc = 1e-4;  ///< Q_qddot = w_acc I (not used by the standard method)
   double beta = 0.5;
   double gamma = 11.0 / 12.0;
-  double h = 0.02;         ///< B-spline knot spacing (N_B = 5, N = 8 are compile-time)
+  double h = 0.02;  ///< B-spline knot spacing (N_B = 5, N = 8 are compile-time)
   double dt = 0.005;
   int steps = 800;
   double velocity_limit = 0.5;
   bool eliminate_slack = false;
-  double solver_tolerance = 1e-12;   ///< QpSettings::tolerance (feasibility is met to about this, scaled)
+  double solver_tolerance = 1e-12;  ///< QpSettings::tolerance (feasibility is met to about this, scaled)
   /// Jacobian prediction; empty: frozen for explicit (the baseline [10]), second order otherwise.
   std::optional<JacobianPrediction> jacobian;
 };
@@ -93,7 +97,8 @@ inline Eigen::Vector2d tip_position(const Chain& chain, const Vec4& q) {
 struct Reference {
   double T = 4.0;
   Eigen::Vector2d r0, r1, r2;
-  explicit Reference(const Eigen::Vector2d& r0_) : r0(r0_), r1(r0_ + Eigen::Vector2d(1.5, 0.6)), r2(r0_ - Eigen::Vector2d(1.0, 2.0)) {}
+  explicit Reference(const Eigen::Vector2d& r0_)
+      : r0(r0_), r1(r0_ + Eigen::Vector2d(1.5, 0.6)), r2(r0_ - Eigen::Vector2d(1.0, 2.0)) {}
   Eigen::Vector2d position(double t) const {
     if (t >= T) return r2;
     const double u = T - t;
@@ -113,35 +118,36 @@ struct Row {
 
 struct Run {
   Method method;
-  std::vector<Row> rows;              ///< row k: state at t_{k+1}
-  std::vector<double> step_seconds;   ///< wall time of each ik.step() (kinematics, assembly, solve)
-  QpStatus status = QpStatus::optimal;   ///< first non-optimal status, if any
-  int failed_step = -1;               ///< step index of the failure (the run stops there)
+  std::vector<Row> rows;                ///< row k: state at t_{k+1}
+  std::vector<double> step_seconds;     ///< wall time of each ik.step() (kinematics, assembly, solve)
+  QpStatus status = QpStatus::optimal;  ///< first non-optimal status, if any
+  int failed_step = -1;                 ///< step index of the failure (the run stops there)
 };
 
 struct Metrics {
-  double max_error_after_2s = 0;   ///< max |e| over rows with t >= 2 s
-  double max_error_mid = 0;        ///< max |e| over rows with 2 s <= t <= 3.9 s (before the reference stops at T = 4 s)
-  double max_error = 0;            ///< max |e| over all rows
-  double velocity_tv = 0;          ///< sum_k sum_i |qdot_{k+1,i} - qdot_{k,i}| (qdot_0 = 0)
-  double acc_rms = 0;              ///< sqrt(mean over rows and joints of qddot^2)
-  double acc_peak = 0;             ///< max over rows and joints of |qddot|
-  double max_velocity = 0;         ///< max over rows and joints of |qdot|
+  double max_error_after_2s = 0;  ///< max |e| over rows with t >= 2 s
+  double max_error_mid = 0;       ///< max |e| over rows with 2 s <= t <= 3.9 s (before the reference stops at T = 4 s)
+  double max_error = 0;           ///< max |e| over all rows
+  double velocity_tv = 0;         ///< sum_k sum_i |qdot_{k+1,i} - qdot_{k,i}| (qdot_0 = 0)
+  double acc_rms = 0;             ///< sqrt(mean over rows and joints of qddot^2)
+  double acc_peak = 0;            ///< max over rows and joints of |qddot|
+  double max_velocity = 0;        ///< max over rows and joints of |qdot|
   double median_step_us = 0;
-  int velocity_sign_changes = 0;   ///< sign changes of qdot_{k+1,i} - qdot_{k,i} (chattering), summed over joints
+  int velocity_sign_changes = 0;  ///< sign changes of qdot_{k+1,i} - qdot_{k,i} (chattering), summed over joints
 };
 
 /// The task of the experiment: x-y of the tip along the Bezier reference.
 inline Task<double> make_task(const Chain& chain, const Options& o) {
   const Reference ref(tip_position(chain, initial_q()));
-  Task<double> task("tip", TaskKind::position,
-                    [ref](const double& t, TaskReference<double>& out) {
-                      out.pose.R.setIdentity();
-                      out.pose.p << ref.position(t), 0.0;
-                      out.velocity.setZero();
-                      out.velocity.segment<2>(3) = ref.velocity(t);
-                    },
-                    o.K, o.lambda);
+  Task<double> task(
+      "tip", TaskKind::position,
+      [ref](const double& t, TaskReference<double>& out) {
+        out.pose.R.setIdentity();
+        out.pose.p << ref.position(t), 0.0;
+        out.velocity.setZero();
+        out.velocity.segment<2>(3) = ref.velocity(t);
+      },
+      o.K, o.lambda);
   task.axes = TaskAxes::linear("xy");
   return task;
 }
@@ -203,12 +209,17 @@ Run run_with(Method method, const Chain& chain, Param param, const Options& o, J
 inline Run run(Method method, const Options& o) {
   const Chain chain = make_chain(o.velocity_limit);
   const JacobianPrediction jac =
-      o.jacobian ? *o.jacobian : (method == Method::explicit_step ? JacobianPrediction::frozen : JacobianPrediction::second_order);
+      o.jacobian ? *o.jacobian
+                 : (method == Method::explicit_step ? JacobianPrediction::frozen : JacobianPrediction::second_order);
   switch (method) {
-    case Method::standard: return detail::run_with(method, chain, Euler<>(o.dt), o, jac);
-    case Method::explicit_step: return detail::run_with(method, chain, ExplicitNextStep<>(o.dt), o, jac);
-    case Method::newmark: return detail::run_with(method, chain, NewmarkBeta<>(o.dt, o.beta, o.gamma), o, jac);
-    case Method::bspline: return detail::run_with(method, chain, CubicBSpline<5, 8>(o.dt, o.h), o, jac);
+    case Method::standard:
+      return detail::run_with(method, chain, Euler<>(o.dt), o, jac);
+    case Method::explicit_step:
+      return detail::run_with(method, chain, ExplicitNextStep<>(o.dt), o, jac);
+    case Method::newmark:
+      return detail::run_with(method, chain, NewmarkBeta<>(o.dt, o.beta, o.gamma), o, jac);
+    case Method::bspline:
+      return detail::run_with(method, chain, CubicBSpline<5, 8>(o.dt, o.h), o, jac);
   }
   return {};
 }
@@ -226,7 +237,8 @@ inline Metrics metrics(const Run& run) {
     const Vec4 diff = r.dq - prev;
     m.velocity_tv += diff.cwiseAbs().sum();
     for (int i = 0; i < 4; ++i)
-      if (diff[i] * prev_diff[i] < 0 && std::abs(diff[i]) > 1e-9 && std::abs(prev_diff[i]) > 1e-9) ++m.velocity_sign_changes;
+      if (diff[i] * prev_diff[i] < 0 && std::abs(diff[i]) > 1e-9 && std::abs(prev_diff[i]) > 1e-9)
+        ++m.velocity_sign_changes;
     prev_diff = diff;
     prev = r.dq;
     acc2 += r.ddq.squaredNorm();

@@ -13,7 +13,6 @@ using namespace predik;
 using Solver = ActiveSetSolver<double>;
 using Chain6 = SerialChain<double, RevoluteZ, RevoluteY, RevoluteY, RevoluteX, RevoluteY, RevoluteX>;
 
-
 inline Chain6 make_chain6() {
   Chain6::Placements pl;
   const double offs[6][3] = {{0, 0, 0.3}, {0, 0, 0.1}, {0.4, 0, 0}, {0.05, 0, 0.35}, {0.3, 0, 0}, {0.1, 0.05, 0}};
@@ -49,6 +48,5 @@ Transform<double> placement_at(const Model& model, const Eigen::VectorXd& q, con
   forward_kinematics(model, d, typename Model::Vector(q));
   return frame_placement(model, d, model.frame_index(frame));
 }
-
 
 }  // namespace predik_test

@@ -33,7 +33,9 @@ TEST_CASE("rotation_log inverts the exponential map, including near pi") {
     CAPTURE(angle);
     const Eigen::Matrix3d R = Eigen::AngleAxisd(angle, axis).toRotationMatrix();
     const Eigen::Vector3d w = rotation_log(R);
-    const Eigen::Matrix3d back = Eigen::AngleAxisd(w.norm(), w.norm() > 0 ? Eigen::Vector3d(w.normalized()) : Eigen::Vector3d::UnitX()).toRotationMatrix();
+    const Eigen::Matrix3d back =
+        Eigen::AngleAxisd(w.norm(), w.norm() > 0 ? Eigen::Vector3d(w.normalized()) : Eigen::Vector3d::UnitX())
+            .toRotationMatrix();
     CHECK((back - R).norm() < 1e-7);
     CHECK(w.norm() == doctest::Approx(angle).epsilon(1e-6).scale(1e-6));
   }
@@ -71,7 +73,9 @@ TEST_CASE("future Jacobian error shrinks as tau, tau^2, tau^3 for frozen, first,
       w[i] = 1.0 + 2.0 * std::abs(u(rng));
       phi[i] = 3 * u(rng);
     }
-    auto q_at = [&](double t) { return Eigen::Matrix<double, 6, 1>(q0 + a.cwiseProduct((w * t + phi).array().sin().matrix())); };
+    auto q_at = [&](double t) {
+      return Eigen::Matrix<double, 6, 1>(q0 + a.cwiseProduct((w * t + phi).array().sin().matrix()));
+    };
     const Eigen::Matrix<double, 6, 1> dq = a.cwiseProduct(w).cwiseProduct(phi.array().cos().matrix());
     const Eigen::Matrix<double, 6, 1> ddq = -a.cwiseProduct(w).cwiseProduct(w).cwiseProduct(phi.array().sin().matrix());
     Chain6::Data d0(chain), d1(chain);
@@ -86,7 +90,8 @@ TEST_CASE("future Jacobian error shrinks as tau, tau^2, tau^3 for frozen, first,
       predict_jacobian(p, tau, J0[0], J0[1], J0[2], Jh);
       return (Jh - J1[0]).norm();
     };
-    const JacobianPrediction ps[] = {JacobianPrediction::frozen, JacobianPrediction::first_order, JacobianPrediction::second_order};
+    const JacobianPrediction ps[] = {JacobianPrediction::frozen, JacobianPrediction::first_order,
+                                     JacobianPrediction::second_order};
     for (int order = 0; order < 3; ++order) {
       CAPTURE(order);
       const double e1 = err(ps[order], 0.02), e2 = err(ps[order], 0.01);
@@ -98,7 +103,8 @@ TEST_CASE("future Jacobian error shrinks as tau, tau^2, tau^3 for frozen, first,
   }
 }
 
-TEST_CASE("Newmark: the eliminated QP is Eq. 23 written out by hand, its solution satisfies the limits and is optimal") {
+TEST_CASE(
+    "Newmark: the eliminated QP is Eq. 23 written out by hand, its solution satisfies the limits and is optimal") {
   const Chain6 chain = make_chain6();
   const auto tool = chain.frame_index("tool");
   std::mt19937 rng(41);
@@ -120,7 +126,8 @@ TEST_CASE("Newmark: the eliminated QP is Eq. 23 written out by hand, its solutio
     s.velocity_weight = Eigen::VectorXd::Constant(6, wv);
     s.acceleration_weight = Eigen::VectorXd::Constant(6, wa);
     s.velocity_limit = Eigen::VectorXd::Constant(6, vlim);
-    IK ik(chain, NewmarkBeta<>(dt, beta, gamma), {Task<double>("tool", TaskKind::pose, fixed_target(target), K, lambda)}, s);
+    IK ik(chain, NewmarkBeta<>(dt, beta, gamma),
+          {Task<double>("tool", TaskKind::pose, fixed_target(target), K, lambda)}, s);
     ik.reset(0.0, q, dq, ddq);
     const auto res = ik.step();
     REQUIRE(res.status == QpStatus::optimal);
@@ -132,10 +139,11 @@ TEST_CASE("Newmark: the eliminated QP is Eq. 23 written out by hand, its solutio
     frame_jacobians<2>(chain, d, tool, J);
     const Chain6::Jacobian J1 = J[0] + dt * J[1] + 0.5 * dt * dt * J[2];
     const auto e0 = pose_error(target, frame_placement(chain, d, tool));
-    const Eigen::Matrix<double, 6, 1> b = K * std::exp(-K * dt) * e0;   // the reference velocity is zero
+    const Eigen::Matrix<double, 6, 1> b = K * std::exp(-K * dt) * e0;  // the reference velocity is zero
     const Eigen::Matrix<double, 6, 1> dgam = dq + (1 - gamma) * dt * ddq;
     const double c = gamma * dt;
-    const Eigen::Matrix<double, 6, 6> H = wa * Eigen::Matrix<double, 6, 6>::Identity() + c * c * wv * Eigen::Matrix<double, 6, 6>::Identity() +
+    const Eigen::Matrix<double, 6, 6> H = wa * Eigen::Matrix<double, 6, 6>::Identity() +
+                                          c * c * wv * Eigen::Matrix<double, 6, 6>::Identity() +
                                           lambda * c * c * J1.transpose() * J1;
     const Eigen::Matrix<double, 6, 1> g = c * wv * dgam + lambda * c * J1.transpose() * (J1 * dgam - b);
     CHECK((ik.problem().H - H).norm() < 1e-9 * H.norm());
@@ -155,7 +163,8 @@ TEST_CASE("Newmark: the eliminated QP is Eq. 23 written out by hand, its solutio
     for (int k = 0; k < 200; ++k) {
       Eigen::Matrix<double, 6, 1> p;
       for (int i = 0; i < 6; ++i) p[i] = u(rng);
-      Eigen::Matrix<double, 6, 1> x = (a + 1e-2 * std::pow(10.0, -(k % 4)) * p).cwiseMax(ik.problem().lb).cwiseMin(ik.problem().ub);
+      Eigen::Matrix<double, 6, 1> x =
+          (a + 1e-2 * std::pow(10.0, -(k % 4)) * p).cwiseMax(ik.problem().lb).cwiseMin(ik.problem().ub);
       CHECK(ik.problem().objective(x) >= f0 - 1e-9 * (1 + std::abs(f0)));
     }
   }
@@ -212,7 +221,8 @@ TEST_CASE("a failed QP is a status: the state is not advanced, the QP can be wri
     using IK = PredictiveIK<Chain6, NewmarkBeta<>, Solver>;
     IK::Settings s;
     settings(s);
-    IK ik(chain, NewmarkBeta<>(0.005, 0.5, 11.0 / 12.0), {Task<double>("tool", TaskKind::pose, fixed_target(target))}, s);
+    IK ik(chain, NewmarkBeta<>(0.005, 0.5, 11.0 / 12.0), {Task<double>("tool", TaskKind::pose, fixed_target(target))},
+          s);
     check_failed(ik, "newmark", true);
   }
   {
@@ -248,12 +258,16 @@ TEST_CASE("setup errors throw and name the culprit") {
     }
     return std::string();
   };
-  CHECK(message_of([&] { IK(chain, nb, {Task<double>("nope", TaskKind::pose, fixed_target(target))}); }).find("nope") != std::string::npos);
+  CHECK(message_of([&] { IK(chain, nb, {Task<double>("nope", TaskKind::pose, fixed_target(target))}); }).find("nope") !=
+        std::string::npos);
   CHECK(message_of([&] { IK(chain, nb, {}); }).find("no task") != std::string::npos);
   IK::Settings s;
   s.velocity_weight = Eigen::VectorXd::Ones(3);
-  CHECK(message_of([&] { IK(chain, nb, {Task<double>("tool", TaskKind::pose, fixed_target(target))}, s); }).find("velocity_weight") != std::string::npos);
-  CHECK(message_of([&] { IK(chain, nb, {Task<double>("tool", TaskKind::pose, nullptr)}); }).find("reference") != std::string::npos);
+  CHECK(message_of([&] {
+          IK(chain, nb, {Task<double>("tool", TaskKind::pose, fixed_target(target))}, s);
+        }).find("velocity_weight") != std::string::npos);
+  CHECK(message_of([&] { IK(chain, nb, {Task<double>("tool", TaskKind::pose, nullptr)}); }).find("reference") !=
+        std::string::npos);
   CHECK_THROWS_AS(TaskAxes::linear("xw"), std::invalid_argument);
 }
 
@@ -290,7 +304,8 @@ void forward_kinematics(const Planar2Mock&, Planar2Mock::Data& d, const A& q, co
 
 /// Tip of two unit links; J columns [0 0 1 | z x (p - p_j)] and their time derivatives, analytically.
 template <int Order>
-void frame_jacobians(const Planar2Mock&, const Planar2Mock::Data& d, int, std::array<Eigen::Matrix<double, 6, 2>, Order + 1>& out) {
+void frame_jacobians(const Planar2Mock&, const Planar2Mock::Data& d, int,
+                     std::array<Eigen::Matrix<double, 6, 2>, Order + 1>& out) {
   const double t1 = d.q[0], t2 = d.q[0] + d.q[1];
   const double w1 = d.dq[0], w2 = d.dq[0] + d.dq[1];
   const double a1 = d.ddq[0], a2 = d.ddq[0] + d.ddq[1];
@@ -360,5 +375,5 @@ TEST_CASE("IkModel concept: a mock analytic model gives the same IK steps as the
     REQUIRE((a.state().q - b.state().q).norm() < 1e-9);
     REQUIRE(a.state().dq.cwiseAbs().maxCoeff() <= 0.7 + 1e-7);
   }
-  CHECK(a.task_error(0).segment<2>(3).norm() < 0.01);   // tracks the circle
+  CHECK(a.task_error(0).segment<2>(3).norm() < 0.01);  // tracks the circle
 }

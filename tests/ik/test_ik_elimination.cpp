@@ -65,11 +65,12 @@ void check_elimination(const Param& param, std::uint32_t seed) {
     const auto& x = ik_s.result().x;
     CHECK((x.tail(ik_s.slack().size()) - ik_s.slack()).norm() < 1e-7 * (1 + ik_s.slack().norm()));
     for (int k = 0; k < ik_s.result().active_rows.size(); ++k)
-      if (ik_s.result().active_rows[k] == ActiveSide::lower || ik_s.result().active_rows[k] == ActiveSide::upper) ++active_seen;
+      if (ik_s.result().active_rows[k] == ActiveSide::lower || ik_s.result().active_rows[k] == ActiveSide::upper)
+        ++active_seen;
     for (int k = 0; k < ik_e.result().active_bounds.size(); ++k)
       if (ik_e.result().active_bounds[k] != ActiveSide::inactive) ++active_seen;
   }
-  CHECK(active_seen > 0);   // some limits were active, so the comparison covered the inequality case
+  CHECK(active_seen > 0);  // some limits were active, so the comparison covered the inequality case
 }
 
 }  // namespace
@@ -114,4 +115,3 @@ TEST_CASE("pose and orientation tasks converge to a reachable target (Newmark an
     CHECK(e3.head<3>().norm() < 1e-3 * (1 + s3));
   }
 }
-

@@ -39,12 +39,11 @@ TEST_CASE("PredictiveIK::step does not allocate (planar arm, Newmark and B-splin
   const auto chain = planar4::make_chain();
   const Eigen::Vector2d r0 = planar4::tip_position(chain, planar4::initial_q());
   const planar4::Reference ref(r0);
-  Task<double> task("tip", TaskKind::position,
-                    [ref](const double& t, TaskReference<double>& out) {
-                      out.pose.p << ref.position(t), 0.0;
-                      out.velocity.setZero();
-                      out.velocity.segment<2>(3) = ref.velocity(t);
-                    });
+  Task<double> task("tip", TaskKind::position, [ref](const double& t, TaskReference<double>& out) {
+    out.pose.p << ref.position(t), 0.0;
+    out.velocity.setZero();
+    out.velocity.segment<2>(3) = ref.velocity(t);
+  });
   task.axes = TaskAxes::linear("xy");
   const Eigen::VectorXd q0 = planar4::initial_q();
   for (bool eliminate : {false, true}) {

@@ -104,7 +104,7 @@ TEST_CASE("cubic B-spline basis: derivatives match finite differences, partition
   }
   CHECK(cubic_bspline_basis<0>(0.0) == doctest::Approx(2.0 / 3.0));
   CHECK(cubic_bspline_basis<0>(1.0) == doctest::Approx(1.0 / 6.0));
-  CHECK(cubic_bspline_basis<1>(1.0) == doctest::Approx(-0.5));   // the errata's sign
+  CHECK(cubic_bspline_basis<1>(1.0) == doctest::Approx(-0.5));  // the errata's sign
   CHECK(cubic_bspline_basis<1>(-1.0) == doctest::Approx(0.5));
 }
 
@@ -133,7 +133,8 @@ void check_bspline(double dt, double h, std::uint32_t seed) {
       const Vec qt = map.template evaluate_at<0>(t, c);
       const double ev = 1e-7;
       const Vec fd_v = (map.template evaluate_at<0>(t + ev, c) - map.template evaluate_at<0>(t - ev, c)) / (2 * ev);
-      const Vec fd_a = (map.template evaluate_at<0>(t + e, c) - 2 * qt + map.template evaluate_at<0>(t - e, c)) / (e * e);
+      const Vec fd_a =
+          (map.template evaluate_at<0>(t + e, c) - 2 * qt + map.template evaluate_at<0>(t - e, c)) / (e * e);
       CHECK((q.segment(j * n, n) - qt).norm() < 1e-12);
       CHECK((v.segment(j * n, n) - fd_v).norm() < 1e-6 * (1 + fd_v.norm() + c.norm()));
       CHECK((a.segment(j * n, n) - fd_a).norm() < 2e-3 * (1 + fd_a.norm()));

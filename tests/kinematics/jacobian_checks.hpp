@@ -9,7 +9,6 @@
 namespace predik::test {
 using Jet = ceres::Jet<double, 1>;
 
-
 template <class S>
 using VecX = Eigen::Matrix<S, Eigen::Dynamic, 1>;
 
@@ -115,11 +114,11 @@ using Mixed = SerialChain<double, RevoluteX, Revolute, PrismaticY, Fixed, Revolu
 Mixed random_mixed_chain(Rng& rng) {
   Mixed::Placements pl;
   for (auto& p : pl) p = random_transform(rng);
-  pl[2].R = quarter_turns(rng);   // the signed-permutation and identity fast paths
+  pl[2].R = quarter_turns(rng);  // the signed-permutation and identity fast paths
   pl[4].R = quarter_turns(rng);
   pl[5].R.setIdentity();
   Mixed::JointTuple joints;
-  std::get<1>(joints).axis = random_unit(rng) * 1.7;   // normalized by the constructor
+  std::get<1>(joints).axis = random_unit(rng) * 1.7;  // normalized by the constructor
   std::get<5>(joints).axis = random_unit(rng);
   Mixed chain(pl, joints);
   chain.add_frame("tip", Mixed::num_joints - 1, random_transform(rng));
@@ -131,9 +130,12 @@ enum class InputKind { zero, tiny, random };
 
 std::vector<Eigen::VectorXd> inputs(Rng& rng, Eigen::Index nv, InputKind kind) {
   switch (kind) {
-    case InputKind::zero: return std::vector<Eigen::VectorXd>(5, Eigen::VectorXd::Zero(nv));
-    case InputKind::tiny: return random_derivatives(rng, nv, 5, 1e-7);
-    default: return random_derivatives(rng, nv, 5, 1.0);
+    case InputKind::zero:
+      return std::vector<Eigen::VectorXd>(5, Eigen::VectorXd::Zero(nv));
+    case InputKind::tiny:
+      return random_derivatives(rng, nv, 5, 1e-7);
+    default:
+      return random_derivatives(rng, nv, 5, 1.0);
   }
 }
 

@@ -28,7 +28,8 @@ inline Eigen::Vector3d random_vector(Rng& rng, double scale = 1.0) {
 
 inline Eigen::Vector3d random_unit(Rng& rng) {
   Eigen::Vector3d v;
-  do v = random_vector(rng); while (v.norm() < 0.1);
+  do v = random_vector(rng);
+  while (v.norm() < 0.1);
   return v.normalized();
 }
 
@@ -55,11 +56,12 @@ inline KinematicTree<double> random_tree(Rng& rng, int n_links, bool with_mimic)
   KinematicTree<double> tree;
   for (int l = 0; l < n_links; ++l) tree.add_link("link" + std::to_string(l));
   std::vector<int> parent(static_cast<std::size_t>(n_links), -1);
-  for (int l = 1; l < n_links; ++l) parent[static_cast<std::size_t>(l)] = std::uniform_int_distribution<int>(0, l - 1)(rng);
+  for (int l = 1; l < n_links; ++l)
+    parent[static_cast<std::size_t>(l)] = std::uniform_int_distribution<int>(0, l - 1)(rng);
   std::vector<int> order;
   for (int l = 1; l < n_links; ++l) order.push_back(l);
   std::shuffle(order.begin(), order.end(), rng);
-  std::vector<std::size_t> movable;   // joint indices that may serve as mimic masters
+  std::vector<std::size_t> movable;  // joint indices that may serve as mimic masters
   for (int l : order) {
     TreeJoint<double> j;
     j.name = "j" + std::to_string(l);
@@ -155,7 +157,8 @@ inline std::vector<Eigen::VectorXd> random_derivatives(Rng& rng, Eigen::Index nv
 /// max |a - b| / max(1, max |b|)
 template <class A, class B>
 double rel_err(const A& a, const B& b) {
-  if (b.size() == 0) return a.size() == 0 ? 0.0 : std::numeric_limits<double>::infinity();   // a tree of fixed joints only
+  if (b.size() == 0)
+    return a.size() == 0 ? 0.0 : std::numeric_limits<double>::infinity();  // a tree of fixed joints only
   const double scale = std::max(1.0, b.cwiseAbs().maxCoeff());
   return (a - b).cwiseAbs().maxCoeff() / scale;
 }
@@ -168,8 +171,8 @@ double rel_err(const A& a, const B& b) {
 /// J_j^{(k)} / k! (errata, Eq. 31). Also checks that Jtilde_j is block Toeplitz.
 template <int Order>
 std::array<Eigen::MatrixXd, Order + 1> dense_cmtm_jacobians(const KinematicTree<double>& tree,
-                                                             const std::vector<Eigen::VectorXd>& qd,
-                                                             std::size_t frame, double* toeplitz_defect = nullptr) {
+                                                            const std::vector<Eigen::VectorXd>& qd, std::size_t frame,
+                                                            double* toeplitz_defect = nullptr) {
   using C = Cmtm<double, Order>;
   using V6 = Eigen::Matrix<double, 6, 1>;
   const auto& joints = tree.joints();
@@ -228,7 +231,7 @@ std::array<Eigen::MatrixXd, Order + 1> dense_cmtm_jacobians(const KinematicTree<
     vn[static_cast<std::size_t>(k)].setZero();
     vn[static_cast<std::size_t>(k)].template tail<3>() = pk[static_cast<std::size_t>(k + 1)];
   }
-  const C Xndag(Transform<double>::Translation(pk[0]), vn);   // frame n+: no rotation (errata)
+  const C Xndag(Transform<double>::Translation(pk[0]), vn);  // frame n+: no rotation (errata)
   const Eigen::MatrixXd Xndag_inv = Xndag.inverse().dense();
 
   std::array<Eigen::MatrixXd, Order + 1> J;
@@ -240,16 +243,20 @@ std::array<Eigen::MatrixXd, Order + 1> dense_cmtm_jacobians(const KinematicTree<
     const int c = tree.driving_coordinate(static_cast<std::size_t>(j));
     if (c < 0) continue;
     V6 K = V6::Zero();
-    if (jt.type == JointType::revolute) K.head<3>() = jt.axis; else K.tail<3>() = jt.axis;   // Eq. 29
-    Eigen::MatrixXd G = Eigen::MatrixXd::Zero(6 * (Order + 1), Order + 1);                     // Eq. 35
+    if (jt.type == JointType::revolute)
+      K.head<3>() = jt.axis;
+    else
+      K.tail<3>() = jt.axis;                                                // Eq. 29
+    Eigen::MatrixXd G = Eigen::MatrixXd::Zero(6 * (Order + 1), Order + 1);  // Eq. 35
     for (int k = 0; k <= Order; ++k) G.block(6 * k, k, 6, 1) = K;
-    const Eigen::MatrixXd Jt = Xndag_inv * X[jt.child_link].dense() * G;                         // Eq. 32
+    const Eigen::MatrixXd Jt = Xndag_inv * X[jt.child_link].dense() * G;  // Eq. 32
     const double factor = jt.mimic ? jt.mimic->multiplier : 1.0;
     for (int k = 0; k <= Order; ++k)
       J[static_cast<std::size_t>(k)].col(c) += factor * double(detail::factorial(k)) * Jt.block(6 * k, 0, 6, 1);
     for (int r = 0; r <= Order; ++r)
       for (int cc = 0; cc <= Order; ++cc) {
-        const Eigen::MatrixXd expect = r >= cc ? Eigen::MatrixXd(Jt.block(6 * (r - cc), 0, 6, 1)) : Eigen::MatrixXd::Zero(6, 1);
+        const Eigen::MatrixXd expect =
+            r >= cc ? Eigen::MatrixXd(Jt.block(6 * (r - cc), 0, 6, 1)) : Eigen::MatrixXd::Zero(6, 1);
         defect = std::max(defect, (Jt.block(6 * r, cc, 6, 1) - expect).cwiseAbs().maxCoeff());
       }
   }

@@ -73,7 +73,7 @@ TEST_CASE("sincos: within 4e-16 of libm on a million seeded angles, libm beyond 
   }
   double s = 0, c = 0;
   detail::sincos(-0.0, s, c);
-  CHECK(s == 0.0);   // (its sign is not kept: sin(-0) gives +0)
+  CHECK(s == 0.0);  // (its sign is not kept: sin(-0) gives +0)
   CHECK(c == 1.0);
   for (double x : {std::numeric_limits<double>::quiet_NaN(), std::numeric_limits<double>::infinity()}) {
     detail::sincos(x, s, c);
@@ -85,11 +85,12 @@ TEST_CASE("sincos: within 4e-16 of libm on a million seeded angles, libm beyond 
 TEST_CASE("sincos_block: the same bits as sincos lane by lane, out-of-range lanes through libm") {
   std::mt19937_64 rng(77);
   std::uniform_real_distribution<double> u(-50.0, 50.0);
-  for (std::size_t n : {std::size_t(1), std::size_t(3), std::size_t(4), std::size_t(7), std::size_t(8), std::size_t(33)}) {
+  for (std::size_t n :
+       {std::size_t(1), std::size_t(3), std::size_t(4), std::size_t(7), std::size_t(8), std::size_t(33)}) {
     CAPTURE(n);
     std::vector<double> x(n), s(n), c(n);
     for (auto& v : x) v = u(rng);
-    if (n >= 7) {   // lanes the branch-free core cannot take, among ordinary ones
+    if (n >= 7) {  // lanes the branch-free core cannot take, among ordinary ones
       x[1] = std::numeric_limits<double>::quiet_NaN();
       x[3] = 3e7;
       x[5] = -std::numeric_limits<double>::infinity();
@@ -128,7 +129,7 @@ TEST_CASE("classify_rotation: every signed permutation, the identity, near misse
     }
   CHECK(perms == 48);
   for (int i = 0; i < 200; ++i) {
-    const Eigen::Matrix3d Q = quarter_turns(rng);   // entries of 6e-17 where 0 is meant
+    const Eigen::Matrix3d Q = quarter_turns(rng);  // entries of 6e-17 where 0 is meant
     const auto pat = detail::classify_rotation(Q);
     CHECK(pat.kind != detail::RotationKind::general);
     const Eigen::Matrix3d A = random_rotation(rng);
@@ -138,7 +139,8 @@ TEST_CASE("classify_rotation: every signed permutation, the identity, near misse
   // a rotation 1e-10 away from a quarter turn, and random ones, stay general
   Eigen::Matrix3d near = exp_so3(Eigen::Vector3d(1.57079632679489661923 + 1e-10, 0, 0));
   CHECK(detail::classify_rotation(near).kind == detail::RotationKind::general);
-  for (int i = 0; i < 50; ++i) CHECK(detail::classify_rotation(random_rotation(rng)).kind == detail::RotationKind::general);
+  for (int i = 0; i < 50; ++i)
+    CHECK(detail::classify_rotation(random_rotation(rng)).kind == detail::RotationKind::general);
   // Jets: identity only when exact, never a permutation (derivative parts must flow)
   using Jet = ceres::Jet<double, 2>;
   Matrix3<Jet> Rj = Matrix3<Jet>::Identity();
@@ -243,11 +245,11 @@ TEST_CASE("chains of fixed joints collapse onto their moving anchor") {
     t.add_joint(j);
   };
   Rng rng(4);
-  add("fix_root", JointType::fixed, 0, 1, random_transform(rng));   // base -> a rigid
-  add("rev", JointType::revolute, 1, 2, random_transform(rng));       // a -> b moves
-  add("fix1", JointType::fixed, 2, 3, random_transform(rng));         // b -> c -> d rigid
+  add("fix_root", JointType::fixed, 0, 1, random_transform(rng));  // base -> a rigid
+  add("rev", JointType::revolute, 1, 2, random_transform(rng));    // a -> b moves
+  add("fix1", JointType::fixed, 2, 3, random_transform(rng));      // b -> c -> d rigid
   add("fix2", JointType::fixed, 3, 4, random_transform(rng));
-  add("pri", JointType::prismatic, 4, 5, random_transform(rng));      // d -> e moves
+  add("pri", JointType::prismatic, 4, 5, random_transform(rng));  // d -> e moves
   t.finalize();
   CHECK(t.anchor(1) == 0);
   CHECK(t.anchor(2) == 2);

@@ -97,7 +97,8 @@ TEST_CASE("prismatic-only chain: J = [0; z] constant, derivatives vanish") {
   using Cart = SerialChain<double, PrismaticX, PrismaticY, PrismaticZ>;
   Rng rng(3);
   const Eigen::Matrix3d R0 = random_rotation(rng);
-  Cart cart(Cart::Placements{Transform<double>{R0, random_vector(rng)}, Transform<double>::Translation(random_vector(rng)),
+  Cart cart(Cart::Placements{Transform<double>{R0, random_vector(rng)},
+                             Transform<double>::Translation(random_vector(rng)),
                              Transform<double>::Translation(random_vector(rng))});
   const auto qd = random_derivatives(rng, 3, 5, 1.0);
   const auto J = jacobians_at<3>(cart, qd, cart.frame_index("link3"));
@@ -105,4 +106,3 @@ TEST_CASE("prismatic-only chain: J = [0; z] constant, derivatives vanish") {
   CHECK((J[0].bottomRows<3>() - R0).norm() <= 1e-15);
   for (int k = 1; k <= 3; ++k) CHECK(J[k].norm() == 0.0);
 }
-

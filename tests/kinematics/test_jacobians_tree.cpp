@@ -35,7 +35,7 @@ TEST_CASE("structured Jacobian derivatives == literal dense CMTM product (Eq. 30
       const auto D2 = dense_cmtm_jacobians<2>(tree, qd, f, &defect2);
       const auto D4 = dense_cmtm_jacobians<4>(tree, qd, f, &defect4);
       const auto J = jacobians_at<4>(tree, qd, f);
-      CHECK(defect2 <= 1e-12);   // Eq. 31 (corrected) is block Toeplitz
+      CHECK(defect2 <= 1e-12);  // Eq. 31 (corrected) is block Toeplitz
       CHECK(defect4 <= 1e-12);
       for (int k = 0; k <= 2; ++k) CHECK(rel_err(Eigen::MatrixXd(J[k]), D2[k]) <= 1e-12);
       for (int k = 0; k <= 4; ++k) {

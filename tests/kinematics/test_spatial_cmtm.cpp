@@ -54,10 +54,10 @@ typename Cmtm<double, Order>::BodyVelocities random_velocities(Rng& rng) {
 /// Body velocity derivatives of A B from those of A and B:
 /// v_AB = Ad_{B^{-1}} v_A + v_B, with (Ad_{B^{-1}})' = -[v_B x6] Ad_{B^{-1}}.
 template <int Order>
-typename Cmtm<double, Order>::BodyVelocities composed_velocities(const Transform<double>& B,
-                                                                 const typename Cmtm<double, Order>::BodyVelocities& va,
-                                                                 const typename Cmtm<double, Order>::BodyVelocities& vb) {
-  std::array<Mat6, Order + 1> Binv;   // derivatives of Ad_{B^{-1}}
+typename Cmtm<double, Order>::BodyVelocities composed_velocities(
+    const Transform<double>& B, const typename Cmtm<double, Order>::BodyVelocities& va,
+    const typename Cmtm<double, Order>::BodyVelocities& vb) {
+  std::array<Mat6, Order + 1> Binv;  // derivatives of Ad_{B^{-1}}
   Binv[0] = B.inverse().matrix6();
   for (int m = 0; m < Order; ++m) {
     Mat6 acc = Mat6::Zero();
@@ -79,8 +79,10 @@ void check_group_properties(Rng& rng) {
   for (int trial = 0; trial < 20; ++trial) {
     CAPTURE(Order);
     CAPTURE(trial);
-    const Transform<double> A = random_transform(rng, 1.0), B = random_transform(rng, 1.0), D = random_transform(rng, 1.0);
-    const auto va = random_velocities<Order>(rng), vb = random_velocities<Order>(rng), vd = random_velocities<Order>(rng);
+    const Transform<double> A = random_transform(rng, 1.0), B = random_transform(rng, 1.0),
+                            D = random_transform(rng, 1.0);
+    const auto va = random_velocities<Order>(rng), vb = random_velocities<Order>(rng),
+               vd = random_velocities<Order>(rng);
     const C Ta(A, va), Tb(B, vb), Td(D, vd);
     // closure: T(A) T(B) == T(AB) built from the composed velocities
     const C Tab(A * B, composed_velocities<Order>(B, va, vb));
@@ -93,7 +95,7 @@ void check_group_properties(Rng& rng) {
     CHECK(((Ta.inverse() * Ta).dense() - Dense::Identity(C::size, C::size)).cwiseAbs().maxCoeff() <= 1e-11);
     CHECK((Ta.inverse().dense() - Ta.dense().inverse()).cwiseAbs().maxCoeff() <= 1e-9);
     typename C::BodyVelocities vinv;
-    for (int m = 0; m < Order; ++m) {   // w^{(m)} = -(A v)^{(m)} = -sum binom(m,k) A^{(k)} v^{(m-k)}
+    for (int m = 0; m < Order; ++m) {  // w^{(m)} = -(A v)^{(m)} = -sum binom(m,k) A^{(k)} v^{(m-k)}
       Vec6 acc = Vec6::Zero();
       for (int k = 0; k <= m; ++k) acc -= double(detail::binomial(m, k)) * Ta.derivative(k) * va[m - k];
       vinv[m] = acc;
@@ -165,12 +167,13 @@ TEST_CASE("exp_so3 / log_so3: round trip near 0, near pi and at random; Jets thr
     for (int i = 0; i < 3; ++i) wj[i] = Jet(w[i], i);
     const Eigen::Matrix<Jet, 3, 1> lj = log_so3(exp_so3(wj));
     const double h = 1e-6;
-    const Eigen::Vector3d fd = (log_so3(exp_so3(Eigen::Vector3d(w + h * d))) - log_so3(exp_so3(Eigen::Vector3d(w - h * d)))) / (2 * h);
+    const Eigen::Vector3d fd =
+        (log_so3(exp_so3(Eigen::Vector3d(w + h * d))) - log_so3(exp_so3(Eigen::Vector3d(w - h * d)))) / (2 * h);
     Eigen::Vector3d jd;
     for (int i = 0; i < 3; ++i) jd[i] = lj[i].v.dot(d);
     CAPTURE(trial);
     CHECK((jd - fd).norm() <= 1e-6);
-    CHECK((jd - d).norm() <= 1e-8);   // log(exp(w)) = w for |w| < pi
+    CHECK((jd - d).norm() <= 1e-8);  // log(exp(w)) = w for |w| < pi
   }
   // rotation_about equals exp of angle * axis
   for (int trial = 0; trial < 10; ++trial) {

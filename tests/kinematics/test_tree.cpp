@@ -26,9 +26,12 @@ TEST_CASE("add_link / add_joint reject bad input naming the culprit") {
   CHECK(t.add_link("b") == 2);
   CHECK_THROWS_WITH_AS(t.add_link("a"), doctest::Contains("'a'"), std::invalid_argument);
   CHECK(t.add_joint(joint("ja", JointType::revolute, 0, 1)) == 0);
-  CHECK_THROWS_WITH_AS(t.add_joint(joint("ja", JointType::revolute, 0, 2)), doctest::Contains("'ja'"), std::invalid_argument);
-  CHECK_THROWS_WITH_AS(t.add_joint(joint("jx", JointType::revolute, 7, 2)), doctest::Contains("'jx'"), std::invalid_argument);
-  CHECK_THROWS_WITH_AS(t.add_joint(joint("jy", JointType::revolute, 0, 9)), doctest::Contains("'jy'"), std::invalid_argument);
+  CHECK_THROWS_WITH_AS(t.add_joint(joint("ja", JointType::revolute, 0, 2)), doctest::Contains("'ja'"),
+                       std::invalid_argument);
+  CHECK_THROWS_WITH_AS(t.add_joint(joint("jx", JointType::revolute, 7, 2)), doctest::Contains("'jx'"),
+                       std::invalid_argument);
+  CHECK_THROWS_WITH_AS(t.add_joint(joint("jy", JointType::revolute, 0, 9)), doctest::Contains("'jy'"),
+                       std::invalid_argument);
   CHECK_THROWS_WITH_AS(t.add_joint(joint("second_parent", JointType::revolute, 2, 1)),
                        doctest::Contains("already has parent joint 'ja'"), std::invalid_argument);
   CHECK_THROWS_WITH_AS(t.add_joint(joint("to_root", JointType::revolute, 1, 0)), doctest::Contains("'to_root'"),
@@ -165,7 +168,8 @@ TEST_CASE("coordinates in insertion order, topological order, names, limits, cas
   // Data requires a finalized model
   KinematicTree<double> unfinished;
   unfinished.add_link("x");
-  CHECK_THROWS_WITH_AS(KinematicTree<double>::Data{unfinished}, doctest::Contains("not finalized"), std::invalid_argument);
+  CHECK_THROWS_WITH_AS(KinematicTree<double>::Data{unfinished}, doctest::Contains("not finalized"),
+                       std::invalid_argument);
 }
 
 TEST_CASE("SerialChain setup: frames, names, limits, errors") {

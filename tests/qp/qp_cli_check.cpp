@@ -15,12 +15,18 @@ int main(int argc, char** argv) {
   }
   const std::string cmd = std::string(argv[1]) + " qp '" + argv[2] + "' --solver " + argv[3];
   FILE* pipe = popen(cmd.c_str(), "r");
-  if (!pipe) { std::fprintf(stderr, "cannot run %s\n", cmd.c_str()); return 1; }
+  if (!pipe) {
+    std::fprintf(stderr, "cannot run %s\n", cmd.c_str());
+    return 1;
+  }
   std::string out;
   std::array<char, 4096> buf{};
   while (std::fgets(buf.data(), int(buf.size()), pipe)) out += buf.data();
   const int rc = pclose(pipe);
-  if (rc != 0) { std::fprintf(stderr, "%s exited with %d\n", cmd.c_str(), rc); return 1; }
+  if (rc != 0) {
+    std::fprintf(stderr, "%s exited with %d\n", cmd.c_str(), rc);
+    return 1;
+  }
   nlohmann::json res, qp;
   try {
     res = nlohmann::json::parse(out);
@@ -31,16 +37,26 @@ int main(int argc, char** argv) {
     return 1;
   }
   for (const char* key : {"status", "objective", "x", "iterations", "solve_time_us"})
-    if (!res.contains(key)) { std::fprintf(stderr, "missing key %s in %s\n", key, out.c_str()); return 1; }
-  if (res["status"] != "optimal") { std::fprintf(stderr, "status %s\n", res["status"].dump().c_str()); return 1; }
+    if (!res.contains(key)) {
+      std::fprintf(stderr, "missing key %s in %s\n", key, out.c_str());
+      return 1;
+    }
+  if (res["status"] != "optimal") {
+    std::fprintf(stderr, "status %s\n", res["status"].dump().c_str());
+    return 1;
+  }
   const auto& P = qp["P"];
   const auto& q = qp["q"];
   const auto& x = res["x"];
-  if (x.size() != q.size()) { std::fprintf(stderr, "x has %zu entries, expected %zu\n", x.size(), q.size()); return 1; }
+  if (x.size() != q.size()) {
+    std::fprintf(stderr, "x has %zu entries, expected %zu\n", x.size(), q.size());
+    return 1;
+  }
   double f = qp.value("r", 0.0);
   for (std::size_t i = 0; i < q.size(); ++i) {
     f += q[i].get<double>() * x[i].get<double>();
-    for (std::size_t k = 0; k < q.size(); ++k) f += 0.5 * x[i].get<double>() * P[i][k].get<double>() * x[k].get<double>();
+    for (std::size_t k = 0; k < q.size(); ++k)
+      f += 0.5 * x[i].get<double>() * P[i][k].get<double>() * x[k].get<double>();
   }
   const double reported = res["objective"].get<double>();
   const double known = qp["objective"].get<double>();

@@ -40,11 +40,17 @@ Kkt kkt_residuals(const P& p, const R& r) {
     if (std::isfinite(l)) k.primal = std::max(k.primal, (l - val) / (1.0 + std::abs(l)));
     if (std::isfinite(u)) k.primal = std::max(k.primal, (val - u) / (1.0 + std::abs(u)));
     if (y < 0) {
-      if (!std::isfinite(l)) k.dual_sign = std::max(k.dual_sign, -y / ymax);
-      else k.complementarity = std::max(k.complementarity, -y * std::abs(val - l) / (ymax * (1 + std::abs(l) + std::abs(val))));
+      if (!std::isfinite(l))
+        k.dual_sign = std::max(k.dual_sign, -y / ymax);
+      else
+        k.complementarity =
+            std::max(k.complementarity, -y * std::abs(val - l) / (ymax * (1 + std::abs(l) + std::abs(val))));
     } else if (y > 0) {
-      if (!std::isfinite(u)) k.dual_sign = std::max(k.dual_sign, y / ymax);
-      else k.complementarity = std::max(k.complementarity, y * std::abs(u - val) / (ymax * (1 + std::abs(u) + std::abs(val))));
+      if (!std::isfinite(u))
+        k.dual_sign = std::max(k.dual_sign, y / ymax);
+      else
+        k.complementarity =
+            std::max(k.complementarity, y * std::abs(u - val) / (ymax * (1 + std::abs(u) + std::abs(val))));
     }
   };
   for (Eigen::Index i = 0; i < x.size(); ++i) side(x(i), double(p.lb(i)), double(p.ub(i)), yb(i));
@@ -58,13 +64,20 @@ constexpr int qp_kind_count = 7;
 
 inline const char* kind_name(QpKind k) {
   switch (k) {
-    case QpKind::feasible: return "feasible";
-    case QpKind::degenerate: return "degenerate";
-    case QpKind::psd: return "psd";
-    case QpKind::many_active: return "many_active";
-    case QpKind::equality: return "equality";
-    case QpKind::infeasible: return "infeasible";
-    case QpKind::unbounded: return "unbounded";
+    case QpKind::feasible:
+      return "feasible";
+    case QpKind::degenerate:
+      return "degenerate";
+    case QpKind::psd:
+      return "psd";
+    case QpKind::many_active:
+      return "many_active";
+    case QpKind::equality:
+      return "equality";
+    case QpKind::infeasible:
+      return "infeasible";
+    case QpKind::unbounded:
+      return "unbounded";
   }
   return "?";
 }
@@ -101,7 +114,7 @@ inline QpProblem<double> random_qp(std::mt19937_64& rng, QpKind kind, int n, int
       p.H.col(n - 1).setZero();
     }
   } else if (kind == QpKind::degenerate && coin(0.5)) {
-    p.H.setIdentity();   // ties: many equal curvatures
+    p.H.setIdentity();  // ties: many equal curvatures
   } else {
     Eigen::MatrixXd B(n, n);
     for (int i = 0; i < n; ++i)
@@ -122,8 +135,10 @@ inline QpProblem<double> random_qp(std::mt19937_64& rng, QpKind kind, int n, int
     if (!box) continue;
     p.lb(i) = x0(i) - (coin(0.1) ? 0.0 : 2 * unif(rng));
     p.ub(i) = x0(i) + (coin(0.1) ? 0.0 : 2 * unif(rng));
-    if (!psd && kind != QpKind::many_active && coin(0.15)) p.lb(i) = -inf;
-    else if (!psd && kind != QpKind::many_active && coin(0.15)) p.ub(i) = inf;
+    if (!psd && kind != QpKind::many_active && coin(0.15))
+      p.lb(i) = -inf;
+    else if (!psd && kind != QpKind::many_active && coin(0.15))
+      p.ub(i) = inf;
   }
   if (kind == QpKind::unbounded) p.g(n - 1) = -1.0 - unif(rng);
 
@@ -134,11 +149,19 @@ inline QpProblem<double> random_qp(std::mt19937_64& rng, QpKind kind, int n, int
     const double ax = p.A.row(j).dot(x0);
     const double u = unif(rng);
     const bool eq = kind == QpKind::equality ? coin(0.6) : coin(0.15);
-    if (eq) { p.lA(j) = p.uA(j) = ax; }
-    else if (u < 0.3) { p.lA(j) = ax - unif(rng); p.uA(j) = ax + unif(rng); }
-    else if (u < 0.55) { p.lA(j) = ax - (coin(0.2) ? 0.0 : unif(rng)); }
-    else if (u < 0.8) { p.uA(j) = ax + (coin(0.2) ? 0.0 : unif(rng)); }
-    else { p.lA(j) = ax - 3 * unif(rng); p.uA(j) = ax + 3 * unif(rng); }
+    if (eq) {
+      p.lA(j) = p.uA(j) = ax;
+    } else if (u < 0.3) {
+      p.lA(j) = ax - unif(rng);
+      p.uA(j) = ax + unif(rng);
+    } else if (u < 0.55) {
+      p.lA(j) = ax - (coin(0.2) ? 0.0 : unif(rng));
+    } else if (u < 0.8) {
+      p.uA(j) = ax + (coin(0.2) ? 0.0 : unif(rng));
+    } else {
+      p.lA(j) = ax - 3 * unif(rng);
+      p.uA(j) = ax + 3 * unif(rng);
+    }
   }
 
   if (kind == QpKind::degenerate) {
@@ -173,7 +196,10 @@ inline QpProblem<double> random_qp(std::mt19937_64& rng, QpKind kind, int n, int
         p.uA(j) = p.uA(src) + p.uA(src2);
         if (std::isnan(p.lA(j))) p.lA(j) = -inf;
         if (std::isnan(p.uA(j))) p.uA(j) = inf;
-        if (src == src2) { p.lA(j) = 2 * p.lA(src); p.uA(j) = 2 * p.uA(src); }
+        if (src == src2) {
+          p.lA(j) = 2 * p.lA(src);
+          p.uA(j) = 2 * p.uA(src);
+        }
       }
     }
   }

@@ -45,7 +45,7 @@ TEST_CASE("fixed-size QpProblem<double, 13, 6>: solve does not allocate, cold an
   int optimal = 0;
   for (int t = 0; t < 50; ++t) {
     fill_ik(p, rng);
-    if (t % 5 == 4) p.H(0, 0) = 0.0;   // PSD: the proximal path must not allocate either
+    if (t % 5 == 4) p.H(0, 0) = 0.0;  // PSD: the proximal path must not allocate either
     Eigen::internal::set_is_malloc_allowed(false);
     const QpStatus st = s.solve(p, r);
     Eigen::internal::set_is_malloc_allowed(true);
@@ -71,12 +71,18 @@ TEST_CASE("the warm-start fast path (guess and verify) does not allocate") {
   int verified = 0;
   for (int t = 0; t < 40; ++t) {
     fill_ik(p, rng);
-    if (t % 2) p.H(0, 1) = p.H(1, 0) = 1e-3;   // dense H: the Cholesky of H_FF
-    pd.H = p.H; pd.g = p.g; pd.lb = p.lb; pd.ub = p.ub; pd.A = p.A; pd.lA = p.lA; pd.uA = p.uA;
-    REQUIRE(s.solve(p, r) == QpStatus::optimal);     // the working set of p
+    if (t % 2) p.H(0, 1) = p.H(1, 0) = 1e-3;  // dense H: the Cholesky of H_FF
+    pd.H = p.H;
+    pd.g = p.g;
+    pd.lb = p.lb;
+    pd.ub = p.ub;
+    pd.A = p.A;
+    pd.lA = p.lA;
+    pd.uA = p.uA;
+    REQUIRE(s.solve(p, r) == QpStatus::optimal);  // the working set of p
     REQUIRE(sd.solve(pd, rd) == QpStatus::optimal);
     Eigen::internal::set_is_malloc_allowed(false);
-    const QpStatus st = s.solve(p, r);               // again: the guess is right
+    const QpStatus st = s.solve(p, r);  // again: the guess is right
     const QpStatus std_ = sd.solve(pd, rd);
     Eigen::internal::set_is_malloc_allowed(true);
     CAPTURE(t);

@@ -55,8 +55,10 @@ TEST_CASE("active set: random QPs satisfy KKT, infeasible/unbounded ones are rep
       CHECK(std::abs(r.objective - p.objective(r.x)) <= 1e-12 * (1 + std::abs(r.objective)));
       // the working set is consistent with x: every active side holds with equality
       for (Eigen::Index i = 0; i < n; ++i) {
-        if (r.active_bounds(i) == predik::ActiveSide::lower) CHECK(std::abs(r.x(i) - p.lb(i)) <= 1e-9 * (1 + std::abs(p.lb(i))));
-        if (r.active_bounds(i) == predik::ActiveSide::upper) CHECK(std::abs(r.x(i) - p.ub(i)) <= 1e-9 * (1 + std::abs(p.ub(i))));
+        if (r.active_bounds(i) == predik::ActiveSide::lower)
+          CHECK(std::abs(r.x(i) - p.lb(i)) <= 1e-9 * (1 + std::abs(p.lb(i))));
+        if (r.active_bounds(i) == predik::ActiveSide::upper)
+          CHECK(std::abs(r.x(i) - p.ub(i)) <= 1e-9 * (1 + std::abs(p.ub(i))));
       }
     }
     ++counts[t % predik::test::qp_kind_count];
@@ -72,7 +74,7 @@ TEST_CASE("active set and SLSQP agree on random QPs; SLSQP is never falsely opti
   const int problems = 420;
   for (int t = 0; t < problems; ++t) {
     const auto kind = static_cast<QpKind>(t % predik::test::qp_kind_count);
-    if (kind == QpKind::unbounded) continue;   // SLSQP has no unboundedness test
+    if (kind == QpKind::unbounded) continue;  // SLSQP has no unboundedness test
     std::uniform_int_distribution<int> dn(2, 8), dm(0, 8);
     const int n = dn(rng), m = dm(rng);
     const auto p = predik::test::random_qp(rng, kind, n, m);
@@ -110,9 +112,15 @@ TEST_CASE("warm start: same solution, fewer iterations on receding-horizon seque
   const int nj = 7, ns = 6;
   Eigen::MatrixXd J0(ns, nj), dJ(ns, nj);
   for (int i = 0; i < ns; ++i)
-    for (int c = 0; c < nj; ++c) { J0(i, c) = gauss(rng); dJ(i, c) = gauss(rng); }
+    for (int c = 0; c < nj; ++c) {
+      J0(i, c) = gauss(rng);
+      dJ(i, c) = gauss(rng);
+    }
   Eigen::VectorXd b0(ns), db(ns);
-  for (int i = 0; i < ns; ++i) { b0(i) = 3 * gauss(rng); db(i) = gauss(rng); }
+  for (int i = 0; i < ns; ++i) {
+    b0(i) = 3 * gauss(rng);
+    db(i) = gauss(rng);
+  }
   ActiveSetSolver<double, 13, 6> cold, warm;
   warm.settings().warm_start = true;
   QpResult<double, 13, 6> rc, rw;
@@ -168,7 +176,10 @@ TEST_CASE("warm start on perturbed random QPs (including PSD)") {
       REQUIRE(warm.solve(p, rw) == QpStatus::optimal);
       CHECK(rel_diff(rw.objective, rc.objective) <= 1e-9);
       CHECK(predik::test::kkt_residuals(p, rw).max() <= 1e-9);
-      if (t > 0) { it_cold += rc.iterations; it_warm += rw.iterations; }
+      if (t > 0) {
+        it_cold += rc.iterations;
+        it_warm += rw.iterations;
+      }
     }
   }
   MESSAGE("perturbed random sequences: cold iterations " << it_cold << ", warm " << it_warm);
@@ -179,14 +190,14 @@ TEST_CASE("warm start from a wrong or stale working set still gives the optimum"
   std::mt19937_64 rng(5);
   std::uniform_int_distribution<int> side(-1, 2);
   for (int t = 0; t < 200; ++t) {
-    const auto kind = static_cast<QpKind>(t % 5);   // the feasible kinds
+    const auto kind = static_cast<QpKind>(t % 5);  // the feasible kinds
     auto p = predik::test::random_qp(rng, kind, 8, 10);
     ActiveSetSolver<double> cold, warm;
     warm.settings().warm_start = true;
     QpResult<double> rc, rw(8, 10);
     for (int i = 0; i < 8; ++i) rw.active_bounds(i) = static_cast<predik::ActiveSide>(side(rng));
     for (int j = 0; j < 10; ++j) rw.active_rows(j) = static_cast<predik::ActiveSide>(side(rng));
-    rw.x.setConstant(std::numeric_limits<double>::quiet_NaN());   // a garbage point must not hurt
+    rw.x.setConstant(std::numeric_limits<double>::quiet_NaN());  // a garbage point must not hurt
     CAPTURE(t);
     REQUIRE(cold.solve(p, rc) == QpStatus::optimal);
     REQUIRE(warm.solve(p, rw) == QpStatus::optimal);
@@ -209,25 +220,104 @@ TEST_CASE("invalid input is reported as invalid_input by both solvers") {
     p.ub.setConstant(5);
     return p;
   };
-  struct Case { const char* what; QpProblem<double> p; };
+  struct Case {
+    const char* what;
+    QpProblem<double> p;
+  };
   std::vector<Case> cases;
-  { auto p = base(); p.H(1, 1) = nan; cases.push_back({"NaN in H", p}); }
-  { auto p = base(); p.H(0, 2) = inf; p.H(2, 0) = inf; cases.push_back({"inf in H", p}); }
-  { auto p = base(); p.g(0) = nan; cases.push_back({"NaN in g", p}); }
-  { auto p = base(); p.g(2) = -inf; cases.push_back({"inf in g", p}); }
-  { auto p = base(); p.A(1, 1) = nan; cases.push_back({"NaN in A", p}); }
-  { auto p = base(); p.lb(1) = nan; cases.push_back({"NaN lower bound", p}); }
-  { auto p = base(); p.ub(2) = nan; cases.push_back({"NaN upper bound", p}); }
-  { auto p = base(); p.lA(0) = nan; cases.push_back({"NaN row bound", p}); }
-  { auto p = base(); p.lb(0) = 2; p.ub(0) = 1; cases.push_back({"lb > ub", p}); }
-  { auto p = base(); p.lA(0) = 2; p.uA(0) = 1; cases.push_back({"lA > uA", p}); }
-  { auto p = base(); p.lb(1) = inf; p.ub(1) = inf; cases.push_back({"lb = +inf", p}); }
-  { auto p = base(); p.H(0, 1) = 0.5; cases.push_back({"non-symmetric H", p}); }
-  { auto p = base(); p.g.resize(2); cases.push_back({"g of wrong size", p}); }
-  { auto p = base(); p.lb.resize(4); p.lb.setZero(); cases.push_back({"lb of wrong size", p}); }
-  { auto p = base(); p.A.resize(2, 2); p.A.setZero(); cases.push_back({"A of wrong width", p}); }
-  { auto p = base(); p.uA.resize(1); p.uA.setZero(); cases.push_back({"uA of wrong size", p}); }
-  { auto p = base(); p.H.resize(3, 2); p.H.setZero(); cases.push_back({"H not square", p}); }
+  {
+    auto p = base();
+    p.H(1, 1) = nan;
+    cases.push_back({"NaN in H", p});
+  }
+  {
+    auto p = base();
+    p.H(0, 2) = inf;
+    p.H(2, 0) = inf;
+    cases.push_back({"inf in H", p});
+  }
+  {
+    auto p = base();
+    p.g(0) = nan;
+    cases.push_back({"NaN in g", p});
+  }
+  {
+    auto p = base();
+    p.g(2) = -inf;
+    cases.push_back({"inf in g", p});
+  }
+  {
+    auto p = base();
+    p.A(1, 1) = nan;
+    cases.push_back({"NaN in A", p});
+  }
+  {
+    auto p = base();
+    p.lb(1) = nan;
+    cases.push_back({"NaN lower bound", p});
+  }
+  {
+    auto p = base();
+    p.ub(2) = nan;
+    cases.push_back({"NaN upper bound", p});
+  }
+  {
+    auto p = base();
+    p.lA(0) = nan;
+    cases.push_back({"NaN row bound", p});
+  }
+  {
+    auto p = base();
+    p.lb(0) = 2;
+    p.ub(0) = 1;
+    cases.push_back({"lb > ub", p});
+  }
+  {
+    auto p = base();
+    p.lA(0) = 2;
+    p.uA(0) = 1;
+    cases.push_back({"lA > uA", p});
+  }
+  {
+    auto p = base();
+    p.lb(1) = inf;
+    p.ub(1) = inf;
+    cases.push_back({"lb = +inf", p});
+  }
+  {
+    auto p = base();
+    p.H(0, 1) = 0.5;
+    cases.push_back({"non-symmetric H", p});
+  }
+  {
+    auto p = base();
+    p.g.resize(2);
+    cases.push_back({"g of wrong size", p});
+  }
+  {
+    auto p = base();
+    p.lb.resize(4);
+    p.lb.setZero();
+    cases.push_back({"lb of wrong size", p});
+  }
+  {
+    auto p = base();
+    p.A.resize(2, 2);
+    p.A.setZero();
+    cases.push_back({"A of wrong width", p});
+  }
+  {
+    auto p = base();
+    p.uA.resize(1);
+    p.uA.setZero();
+    cases.push_back({"uA of wrong size", p});
+  }
+  {
+    auto p = base();
+    p.H.resize(3, 2);
+    p.H.setZero();
+    cases.push_back({"H not square", p});
+  }
   for (const auto& c : cases) {
     CAPTURE(c.what);
     ActiveSetSolver<double> as;

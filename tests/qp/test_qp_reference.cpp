@@ -140,13 +140,16 @@ TEST_CASE("QP JSON: a problem round-trips through the writer and the reader") {
   q.uA << 0;
   q.lb(0) = -1;
   const auto j = predik::qp_to_json(q);
-  CHECK(j.at("A").size() == 2);   // one row + one bound row (x1 is free: not written)
+  CHECK(j.at("A").size() == 2);  // one row + one bound row (x1 is free: not written)
   CHECK(j.at("u")[1].is_null());
   CHECK(j.at("l")[1].get<double>() == -1.0);
 }
 
 TEST_CASE("QP JSON: malformed files give errors naming the file and the key") {
-  struct Bad { const char* text; const char* expect; };
+  struct Bad {
+    const char* text;
+    const char* expect;
+  };
   const Bad bad[] = {
       {"[1, 2]", "top level"},
       {"{\"P\": [[1]], \"A\": [], \"l\": [], \"u\": []}", "'q'"},
@@ -191,11 +194,11 @@ TEST_CASE("QP JSON: malformed files give errors naming the file and the key") {
   }
   CHECK(msg.find("/nonexistent/dir/qp.json") != std::string::npos);
   // unknown keys are ignored, null bounds are infinite, 1e20 is infinite
-  const auto f = predik::parse_qp_json(
-      nlohmann::json::parse(R"({"P": [[2, 0], [0, 2]], "q": [-2, -4], "extra": {"x": 1},
+  const auto f =
+      predik::parse_qp_json(nlohmann::json::parse(R"({"P": [[2, 0], [0, 2]], "q": [-2, -4], "extra": {"x": 1},
         "A": [[1, 1], [1, 0]], "l": [null, -1e20], "u": [1, 0.5]})"),
-      "inline");
-  CHECK(f.problem.num_rows() == 1);   // [1, 0] became the bound x0 <= 0.5
+                            "inline");
+  CHECK(f.problem.num_rows() == 1);  // [1, 0] became the bound x0 <= 0.5
   CHECK(f.problem.ub(0) == 0.5);
   CHECK(std::isinf(f.problem.lb(0)));
   CHECK(std::isinf(f.problem.lA(0)));

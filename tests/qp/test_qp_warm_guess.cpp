@@ -120,9 +120,9 @@ TEST_CASE("guess and verify: the right working set is accepted with 0 iterations
     CAPTURE(t);
     REQUIRE(cold.solve(p, rc) == QpStatus::optimal);
     REQUIRE(cold.info().rho == 0.0);
-    CHECK_FALSE(cold.info().guess_verified);   // never on a cold start
+    CHECK_FALSE(cold.info().guess_verified);  // never on a cold start
     QpResult<double> rw = rc;
-    rw.x.setConstant(std::numeric_limits<double>::quiet_NaN());   // the fast path does not use x
+    rw.x.setConstant(std::numeric_limits<double>::quiet_NaN());  // the fast path does not use x
     REQUIRE(warm.solve(p, rw) == QpStatus::optimal);
     check_same(p, rw, rc, warm.info().guess_verified);
     ++tried;
@@ -139,8 +139,8 @@ TEST_CASE("guess and verify: the right working set is accepted with 0 iterations
       (is_diag ? diagonal : dense) += 1;
     }
   }
-  MESSAGE("right working set: verified " << verified << " of " << tried - dependent_sets << " (diagonal H "
-                                         << diagonal << ", dense H " << dense << "); " << dependent_sets
+  MESSAGE("right working set: verified " << verified << " of " << tried - dependent_sets << " (diagonal H " << diagonal
+                                         << ", dense H " << dense << "); " << dependent_sets
                                          << " with dependent equalities handed over");
   // a right and independent working set satisfies KKT: it must be accepted
   CHECK(verified == tried - dependent_sets);
@@ -165,7 +165,7 @@ TEST_CASE("guess and verify: a working set wrong by one bound or one row still g
     const bool on_bound = t % 2 == 0;
     const Eigen::Index idx = std::uniform_int_distribution<Eigen::Index>(0, (on_bound ? n : p.num_rows()) - 1)(rng);
     const double l = on_bound ? p.lb(idx) : p.lA(idx), u = on_bound ? p.ub(idx) : p.uA(idx);
-    if (l == u) continue;   // an equality is always in W, whatever the guess says
+    if (l == u) continue;  // an equality is always in W, whatever the guess says
     ActiveSide& s = on_bound ? rw.active_bounds(idx) : rw.active_rows(idx);
     const ActiveSide before = s;
     s = other_side(rng, before, l, u);
@@ -188,8 +188,8 @@ TEST_CASE("guess and verify: a working set wrong by one bound or one row still g
       CHECK_FALSE(warm.info().guess_verified);
     }
   }
-  MESSAGE("wrong by one: " << changed << " changed working sets, " << must_reject
-                           << " had to be rejected, " << verified << " verified (harmless changes)");
+  MESSAGE("wrong by one: " << changed << " changed working sets, " << must_reject << " had to be rejected, " << verified
+                           << " verified (harmless changes)");
   CHECK(changed > 1000);
   CHECK(must_reject > changed / 2);
 }
@@ -204,7 +204,10 @@ TEST_CASE("guess and verify: stale working sets along receding-horizon IK sequen
     Eigen::MatrixXd J0(6, 7), dJ(6, 7);
     Eigen::VectorXd b0(6), db(6);
     for (int i = 0; i < 6; ++i) {
-      for (int c = 0; c < 7; ++c) { J0(i, c) = gauss(rng); dJ(i, c) = gauss(rng); }
+      for (int c = 0; c < 7; ++c) {
+        J0(i, c) = gauss(rng);
+        dJ(i, c) = gauss(rng);
+      }
       b0(i) = 2 * gauss(rng);
       db(i) = 2 * gauss(rng);
     }
@@ -221,7 +224,7 @@ TEST_CASE("guess and verify: stale working sets along receding-horizon IK sequen
       p.H.setZero();
       p.H.diagonal().head(7).setConstant(seq % 2 ? 1e-2 : 1e-4);
       p.H.diagonal().tail(6).setConstant(1.0);
-      if (seq % 3 == 2) p.H.topLeftCorner(7, 7) += W;   // dense: the Cholesky path of H_FF
+      if (seq % 3 == 2) p.H.topLeftCorner(7, 7) += W;  // dense: the Cholesky path of H_FF
       p.g.setZero();
       p.A.leftCols(7) = J0 + std::sin(s) * dJ;
       p.A.rightCols(6) = -Eigen::MatrixXd::Identity(6, 6);
@@ -229,7 +232,7 @@ TEST_CASE("guess and verify: stale working sets along receding-horizon IK sequen
       p.uA = p.lA;
       p.lb.head(7).setConstant(-0.3 - 0.1 * std::sin(2 * s));
       p.ub.head(7).setConstant(0.3 + 0.1 * std::cos(3 * s));
-      if (t % 17 == 5) p.lb(3) = p.ub(3) = 0.05;   // a locked joint now and then
+      if (t % 17 == 5) p.lb(3) = p.ub(3) = 0.05;  // a locked joint now and then
       CAPTURE(seq);
       CAPTURE(t);
       REQUIRE(cold.solve(p, rc) == QpStatus::optimal);
@@ -240,8 +243,8 @@ TEST_CASE("guess and verify: stale working sets along receding-horizon IK sequen
     }
   }
   MESSAGE("stale IK sequences: verified " << verified << ", rejected " << rejected << " of " << total);
-  CHECK(verified > total / 2);   // the working set mostly carries over
-  CHECK(rejected > 20);          // and sometimes it is stale
+  CHECK(verified > total / 2);  // the working set mostly carries over
+  CHECK(rejected > 20);         // and sometimes it is stale
 }
 
 TEST_CASE("guess and verify: degenerate working sets (zero multipliers, ties, dependent rows)") {
@@ -263,7 +266,7 @@ TEST_CASE("guess and verify: degenerate working sets (zero multipliers, ties, de
     p.H = t % 3 == 0 ? Eigen::MatrixXd(Eigen::MatrixXd::Identity(n, n))
                      : Eigen::MatrixXd(B * B.transpose() / n + 0.1 * Eigen::MatrixXd::Identity(n, n));
     Eigen::VectorXd xs(n);
-    for (int i = 0; i < n; ++i) xs(i) = t % 3 == 0 ? double(int(3 * gauss(rng))) : gauss(rng);   // ties: lattice
+    for (int i = 0; i < n; ++i) xs(i) = t % 3 == 0 ? double(int(3 * gauss(rng))) : gauss(rng);  // ties: lattice
     p.g = -(p.H * xs);
     for (int i = 0; i < n; ++i) {
       p.lb(i) = unif(rng) < 0.4 ? xs(i) : xs(i) - 1 - unif(rng);
@@ -272,8 +275,13 @@ TEST_CASE("guess and verify: degenerate working sets (zero multipliers, ties, de
     for (int j = 0; j < m; ++j) {
       for (int c = 0; c < n; ++c) p.A(j, c) = t % 3 == 0 ? double(int(2 * gauss(rng))) : gauss(rng);
       const double ax = p.A.row(j).dot(xs);
-      if (unif(rng) < 0.5) { p.lA(j) = ax; p.uA(j) = ax + 1; }
-      else { p.lA(j) = -kInf; p.uA(j) = ax; }
+      if (unif(rng) < 0.5) {
+        p.lA(j) = ax;
+        p.uA(j) = ax + 1;
+      } else {
+        p.lA(j) = -kInf;
+        p.uA(j) = ax;
+      }
     }
     // a duplicate of row 0 (dependent when both are in W)
     p.A.row(m) = p.A.row(0);
@@ -287,8 +295,10 @@ TEST_CASE("guess and verify: degenerate working sets (zero multipliers, ties, de
       for (int i = 0; i < n; ++i) {
         const bool pick = variant == 0 || (variant == 2 && unif(rng) < 0.5);
         if (!pick) continue;
-        if (p.lb(i) == xs(i)) rw.active_bounds(i) = ActiveSide::lower;
-        else if (p.ub(i) == xs(i)) rw.active_bounds(i) = ActiveSide::upper;
+        if (p.lb(i) == xs(i))
+          rw.active_bounds(i) = ActiveSide::lower;
+        else if (p.ub(i) == xs(i))
+          rw.active_bounds(i) = ActiveSide::upper;
       }
       for (int j = 0; j <= m; ++j) {
         const bool pick = variant == 0 || (variant == 2 && unif(rng) < 0.5);
@@ -306,13 +316,15 @@ TEST_CASE("guess and verify: degenerate working sets (zero multipliers, ties, de
         CHECK_FALSE(warm.info().guess_verified);
       } else {
         ++zero_mult_total;
-        if (warm.info().guess_verified) ++zero_mult_verified;
-        else CHECK(guess_dependent);   // x* satisfies KKT for every independent subset of its active sides
+        if (warm.info().guess_verified)
+          ++zero_mult_verified;
+        else
+          CHECK(guess_dependent);  // x* satisfies KKT for every independent subset of its active sides
       }
     }
   }
-  MESSAGE("degenerate: " << zero_mult_verified << " of " << zero_mult_total
-                         << " zero-multiplier guesses verified, " << dependent_total << " dependent guesses handed over");
+  MESSAGE("degenerate: " << zero_mult_verified << " of " << zero_mult_total << " zero-multiplier guesses verified, "
+                         << dependent_total << " dependent guesses handed over");
   CHECK(zero_mult_verified > zero_mult_total / 2);
 }
 
@@ -342,8 +354,10 @@ TEST_CASE("guess and verify: sides on infinite bounds, equalities, locked variab
     }
     rw.active_bounds(lock) = ActiveSide::inactive;
     for (int j = 0; j < m; ++j)
-      if (p.lA(j) == p.uA(j)) rw.active_rows(j) = ActiveSide::inactive;
-      else if (rw.active_rows(j) == ActiveSide::inactive && p.lA(j) == -kInf) rw.active_rows(j) = ActiveSide::lower;
+      if (p.lA(j) == p.uA(j))
+        rw.active_rows(j) = ActiveSide::inactive;
+      else if (rw.active_rows(j) == ActiveSide::inactive && p.lA(j) == -kInf)
+        rw.active_rows(j) = ActiveSide::lower;
     REQUIRE(warm.solve(p, rw) == QpStatus::optimal);
     check_same(p, rw, rc, warm.info().guess_verified);
     CHECK(rw.active_bounds(lock) == ActiveSide::equality);

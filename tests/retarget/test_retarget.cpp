@@ -42,10 +42,10 @@ RetargetMetrics run(const KinematicTree<double>& robot, const TargetMotion& moti
 
 TEST_CASE("hrp4_upper.urdf loads with the expected joints, limits and hand frames") {
   const KinematicTree<double> robot = load_urdf_file(hrp4_path);
-  const std::vector<std::string> expected = {
-      "CHEST_P",      "CHEST_Y",      "R_SHOULDER_P", "R_SHOULDER_R", "R_SHOULDER_Y", "R_ELBOW_P",
-      "R_WRIST_Y",    "R_WRIST_P",    "R_WRIST_R",    "L_SHOULDER_P", "L_SHOULDER_R", "L_SHOULDER_Y",
-      "L_ELBOW_P",    "L_WRIST_Y",    "L_WRIST_P",    "L_WRIST_R"};
+  const std::vector<std::string> expected = {"CHEST_P",      "CHEST_Y",      "R_SHOULDER_P", "R_SHOULDER_R",
+                                             "R_SHOULDER_Y", "R_ELBOW_P",    "R_WRIST_Y",    "R_WRIST_P",
+                                             "R_WRIST_R",    "L_SHOULDER_P", "L_SHOULDER_R", "L_SHOULDER_Y",
+                                             "L_ELBOW_P",    "L_WRIST_Y",    "L_WRIST_P",    "L_WRIST_R"};
   REQUIRE(robot.joint_names() == expected);
   REQUIRE(robot.nv() == 16);
   const Eigen::VectorXd lo = robot.position_lower(), hi = robot.position_upper(), v = robot.velocity_limit();
@@ -58,10 +58,10 @@ TEST_CASE("hrp4_upper.urdf loads with the expected joints, limits and hand frame
     CHECK(v[i] < 10.0);
   }
   // a few figures from HRP-4C's URDF (the source cited in the file)
-  CHECK(lo[2] == doctest::Approx(-2.56563));   // R_SHOULDER_P
-  CHECK(hi[3] == doctest::Approx(0.174533));   // R_SHOULDER_R
-  CHECK(lo[10] == doctest::Approx(-0.174533)); // L_SHOULDER_R, mirrored
-  CHECK(v[5] == doctest::Approx(2.09104));     // R_ELBOW_P
+  CHECK(lo[2] == doctest::Approx(-2.56563));    // R_SHOULDER_P
+  CHECK(hi[3] == doctest::Approx(0.174533));    // R_SHOULDER_R
+  CHECK(lo[10] == doctest::Approx(-0.174533));  // L_SHOULDER_R, mirrored
+  CHECK(v[5] == doctest::Approx(2.09104));      // R_ELBOW_P
   // the hands: symmetric about the x-z plane, arms hanging at q = 0
   KinematicTreeData<double> data(robot);
   forward_kinematics(robot, data, Eigen::VectorXd::Zero(16).eval());
@@ -185,7 +185,7 @@ TEST_CASE("retarget: JVRC-1 (hands r_wrist / l_wrist) turns its own valve, smoot
 TEST_CASE("PredictiveIK on a tree computes only its task frames' root paths, and steps exactly as with every frame") {
   const KinematicTree<double> robot = load_urdf_file(jvrc1_path);
   const std::size_t hand = robot.frame_index("r_wrist"), foot = robot.frame_index("L_ANKLE_P_S");
-  Eigen::VectorXd q0(robot.nv());   // mid-range, inside every limit
+  Eigen::VectorXd q0(robot.nv());  // mid-range, inside every limit
   const Eigen::VectorXd lo = robot.position_lower(), hi = robot.position_upper();
   for (Eigen::Index i = 0; i < robot.nv(); ++i)
     q0[i] = std::isfinite(lo[i]) && std::isfinite(hi[i]) ? 0.5 * (lo[i] + hi[i]) : 0.1;

@@ -29,11 +29,11 @@ TEST_CASE("retarget hot path: the reference and a Newmark step do not allocate")
   Eigen::internal::set_is_malloc_allowed(false);
   for (double t = -0.1; t < 2.2; t += 0.0049) ref(t, out);
   Eigen::internal::set_is_malloc_allowed(true);
-  CHECK(out.pose.p == targets.samples.back()[1].p);   // held at the end
+  CHECK(out.pose.p == targets.samples.back()[1].p);  // held at the end
   CHECK(out.velocity.isZero());
 
-  auto ik = detail::make_retarget_ik(robot, targets, {0, 1}, NewmarkBeta<>(0.005, 0.5, 11.0 / 12.0), o, false,
-                                     false, limits, q0);
+  auto ik = detail::make_retarget_ik(robot, targets, {0, 1}, NewmarkBeta<>(0.005, 0.5, 11.0 / 12.0), o, false, false,
+                                     limits, q0);
   const Eigen::VectorXd zero = Eigen::VectorXd::Zero(robot.nv());
   ik.reset(targets.t.front(), q0, zero, zero);
   REQUIRE(ik.step().advanced);  // first step outside: warm-up of any lazily sized workspace

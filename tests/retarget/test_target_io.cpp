@@ -132,8 +132,7 @@ TEST_CASE("target CSV: every malformed input is rejected with file, line and col
     CHECK(parse_error(header1 + "0,0,0,0,1,0,0,0\n1,0,1.5x,0,1,0,0,0\n") ==
           "src.csv:3: column 3 ('h.py'): cannot parse '1.5x' as a number");
     CHECK(parse_error(header1 + "0,0,0,,1,0,0,0\n") == "src.csv:2: column 4 ('h.pz'): empty field");
-    CHECK(parse_error(header1 + "x0,0,0,0,1,0,0,0\n") ==
-          "src.csv:2: column 1 ('t'): cannot parse 'x0' as a number");
+    CHECK(parse_error(header1 + "x0,0,0,0,1,0,0,0\n") == "src.csv:2: column 1 ('t'): cannot parse 'x0' as a number");
   }
   SUBCASE("NaN and infinity") {
     CHECK(parse_error(header1 + "0,0,0,0,1,0,0,0\n1,0,0,nan,1,0,0,0\n") ==
@@ -143,10 +142,8 @@ TEST_CASE("target CSV: every malformed input is rejected with file, line and col
     CHECK(parse_error(header1 + "0,1e999,0,0,1,0,0,0\n").find("src.csv:2: column 2 ('h.px'): value '1e999'") == 0);
   }
   SUBCASE("wrong number of fields in a row") {
-    CHECK(parse_error(header1 + "0,0,0,0,1,0,0\n") ==
-          "src.csv:2: expected 8 fields (as the header), found 7");
-    CHECK(parse_error(header1 + "0,0,0,0,1,0,0,0,9\n") ==
-          "src.csv:2: expected 8 fields (as the header), found 9");
+    CHECK(parse_error(header1 + "0,0,0,0,1,0,0\n") == "src.csv:2: expected 8 fields (as the header), found 7");
+    CHECK(parse_error(header1 + "0,0,0,0,1,0,0,0,9\n") == "src.csv:2: expected 8 fields (as the header), found 9");
   }
   SUBCASE("times that do not increase") {
     CHECK(parse_error(header1 + "0,0,0,0,1,0,0,0\n\n0.5,0,0,0,1,0,0,0\n0.5,0,0,0,1,0,0,0\n") ==
@@ -166,8 +163,8 @@ TEST_CASE("target CSV: every malformed input is rejected with file, line and col
     CHECK(parse_error(header1 + "0,0,0,0,1,0,0,0\n") == "src.csv: 1 sample(s); at least 2 are needed");
   }
   SUBCASE("a file that does not exist") {
-    CHECK_THROWS_WITH_AS(read_target_csv("/nonexistent/dir/x.csv"),
-                         "cannot open target CSV '/nonexistent/dir/x.csv'", TargetCsvError);
+    CHECK_THROWS_WITH_AS(read_target_csv("/nonexistent/dir/x.csv"), "cannot open target CSV '/nonexistent/dir/x.csv'",
+                         TargetCsvError);
   }
 }
 
@@ -274,8 +271,8 @@ TEST_CASE("valve demo: seeded, reproducible, on the rim, and at rest at both end
   bool all_equal = true;
   for (std::size_t k = 0; k < a.t.size(); ++k)
     for (std::size_t f = 0; f < 2; ++f)
-      all_equal = all_equal && a.poses[k][f].p == b.poses[k][f].p &&
-                  a.poses[k][f].q.coeffs() == b.poses[k][f].q.coeffs();
+      all_equal =
+          all_equal && a.poses[k][f].p == b.poses[k][f].p && a.poses[k][f].q.coeffs() == b.poses[k][f].q.coeffs();
   CHECK(all_equal);
   ValveDemoOptions o2 = o;
   o2.seed = 2;
@@ -290,16 +287,16 @@ TEST_CASE("valve demo: seeded, reproducible, on the rim, and at rest at both end
   for (std::size_t k = 0; k < m.t.size(); ++k) {
     CAPTURE(k);
     const Eigen::Vector3d l = m.poses[k][0].p, r = m.poses[k][1].p;
-    CHECK(((l + r) / 2 - clean.center).norm() < 1e-12);      // diametrically opposite
+    CHECK(((l + r) / 2 - clean.center).norm() < 1e-12);  // diametrically opposite
     CHECK((l - clean.center).norm() == doctest::Approx(clean.radius));
-    CHECK(l.x() == doctest::Approx(clean.center.x()));        // in the wheel plane
+    CHECK(l.x() == doctest::Approx(clean.center.x()));  // in the wheel plane
     const double theta = valve_angle(clean, m.t[k]);
     max_theta = std::max(max_theta, std::abs(theta));
     // left hand at rim angle theta from +y (the robot's left), right hand
     // opposite; both oriented Rx(theta) R_grip
     CHECK(l.y() - clean.center.y() == doctest::Approx(clean.radius * std::cos(theta)));
     CHECK(l.z() - clean.center.z() == doctest::Approx(clean.radius * std::sin(theta)));
-    CHECK(l.y() > clean.center.y() + 0.4 * clean.radius);   // |theta| <= 60 deg
+    CHECK(l.y() > clean.center.y() + 0.4 * clean.radius);  // |theta| <= 60 deg
     CHECK(r.y() < clean.center.y() - 0.4 * clean.radius);
     const Eigen::Quaterniond expected(Eigen::AngleAxisd(theta, Eigen::Vector3d::UnitX()).toRotationMatrix() *
                                       clean.grip_rotation);
@@ -324,8 +321,7 @@ TEST_CASE("valve demo: seeded, reproducible, on the rim, and at rest at both end
 }
 
 TEST_CASE("valve demo: the noise has the requested standard deviation") {
-  for (const auto& [sigma_p, sigma_deg, seed] :
-       {std::tuple{0.003, 1.5, 1ULL}, std::tuple{0.01, 4.0, 99ULL}}) {
+  for (const auto& [sigma_p, sigma_deg, seed] : {std::tuple{0.003, 1.5, 1ULL}, std::tuple{0.01, 4.0, 99ULL}}) {
     CAPTURE(sigma_p);
     CAPTURE(sigma_deg);
     ValveDemoOptions noisy;

@@ -180,7 +180,8 @@ int main(int argc, char** argv) {
     }
     // the default order (2) with derivatives left out (zero)
     std::size_t last = t.links().size() - 1;
-    const std::string text = run(quote(exe) + " kinematics --urdf " + quote(urdf) + " --frame " + quote(t.links()[last].name));
+    const std::string text =
+        run(quote(exe) + " kinematics --urdf " + quote(urdf) + " --frame " + quote(t.links()[last].name));
     const auto j = nlohmann::json::parse(text);
     expect(j.at("jacobians").size() == 3, "default order is 2");
     // with dq = 0 and ddq = 0, J' and J'' vanish

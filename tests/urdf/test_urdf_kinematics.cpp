@@ -205,7 +205,7 @@ struct KdlChain {
 };
 
 KdlChain kdl_chain(const Tree& t, std::size_t frame) {
-  std::vector<std::size_t> path;   // joint indices root -> frame
+  std::vector<std::size_t> path;  // joint indices root -> frame
   for (int l = static_cast<int>(frame); t.links()[static_cast<std::size_t>(l)].parent_joint >= 0;) {
     const auto j = static_cast<std::size_t>(t.links()[static_cast<std::size_t>(l)].parent_joint);
     path.insert(path.begin(), j);
@@ -219,7 +219,7 @@ KdlChain kdl_chain(const Tree& t, std::size_t frame) {
     const Eigen::Vector3d& p = j.placement.p;
     const KDL::Frame tip(KDL::Rotation(R(0, 0), R(0, 1), R(0, 2), R(1, 0), R(1, 1), R(1, 2), R(2, 0), R(2, 1), R(2, 2)),
                          KDL::Vector(p[0], p[1], p[2]));
-    const Eigen::Vector3d a = R * j.axis;   // joint axis in the parent link frame
+    const Eigen::Vector3d a = R * j.axis;  // joint axis in the parent link frame
     KDL::Joint joint(j.name, KDL::Joint::None);
     if (j.type == predik::JointType::revolute)
       joint = KDL::Joint(j.name, KDL::Vector(p[0], p[1], p[2]), KDL::Vector(a[0], a[1], a[2]), KDL::Joint::RotAxis);

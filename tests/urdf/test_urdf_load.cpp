@@ -145,16 +145,17 @@ TEST_CASE("every joint of every robot matches an independent TinyXML2 reading of
       const std::string name = x->Attribute("name");
       CAPTURE(name);
       REQUIRE(count < t.joints().size());
-      const auto& j = t.joints()[count];   // document order
+      const auto& j = t.joints()[count];  // document order
       CHECK(j.name == name);
       CHECK(t.links()[j.parent_link].name == std::string(x->FirstChildElement("parent")->Attribute("link")));
       CHECK(t.links()[j.child_link].name == std::string(x->FirstChildElement("child")->Attribute("link")));
       const auto* origin = x->FirstChildElement("origin");
       const Eigen::Vector3d xyz = triple(origin, "xyz", Eigen::Vector3d::Zero());
       const Eigen::Vector3d rpy = triple(origin, "rpy", Eigen::Vector3d::Zero());
-      const Eigen::Matrix3d R = (Eigen::AngleAxisd(rpy[2], Eigen::Vector3d::UnitZ()) *
-                                 Eigen::AngleAxisd(rpy[1], Eigen::Vector3d::UnitY()) *
-                                 Eigen::AngleAxisd(rpy[0], Eigen::Vector3d::UnitX())).toRotationMatrix();
+      const Eigen::Matrix3d R =
+          (Eigen::AngleAxisd(rpy[2], Eigen::Vector3d::UnitZ()) * Eigen::AngleAxisd(rpy[1], Eigen::Vector3d::UnitY()) *
+           Eigen::AngleAxisd(rpy[0], Eigen::Vector3d::UnitX()))
+              .toRotationMatrix();
       CHECK((j.placement.R - R).norm() < 1e-12);
       CHECK((j.placement.p - xyz).norm() < 1e-15);
       const std::string type = x->Attribute("type");
@@ -305,7 +306,7 @@ TEST_CASE("missing file") {
 TEST_CASE("malformed XML names the line") {
   SUBCASE("unclosed element") {
     auto l = good_lines();
-    const int line = replace(l, "</joint>", "", 14);   // j2 never closed
+    const int line = replace(l, "</joint>", "", 14);  // j2 never closed
     (void)line;
     check_names(error_of(join(l)), {"malformed XML", "joint"});
   }
@@ -509,10 +510,18 @@ TEST_CASE("corrupted copies of panda.urdf either load or throw UrdfError, never 
     for (int e = 0; e < edits; ++e) {
       const std::size_t at = rng() % s.size();
       switch (rng() % 4) {
-        case 0: s.erase(at, 1 + rng() % 20); break;
-        case 1: s.insert(at, 1, alphabet[rng() % alphabet.size()]); break;
-        case 2: s[at] = alphabet[rng() % alphabet.size()]; break;
-        default: s.resize(at); break;
+        case 0:
+          s.erase(at, 1 + rng() % 20);
+          break;
+        case 1:
+          s.insert(at, 1, alphabet[rng() % alphabet.size()]);
+          break;
+        case 2:
+          s[at] = alphabet[rng() % alphabet.size()];
+          break;
+        default:
+          s.resize(at);
+          break;
       }
     }
     CAPTURE(trial);
@@ -526,7 +535,7 @@ TEST_CASE("corrupted copies of panda.urdf either load or throw UrdfError, never 
     }
   }
   CHECK(loaded + rejected == 300);
-  CHECK(rejected > 100);   // the edits do break most copies
+  CHECK(rejected > 100);  // the edits do break most copies
 }
 
 TEST_CASE("defects only urdfdom detects are reported in urdfdom's words, not printed") {

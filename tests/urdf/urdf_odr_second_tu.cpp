@@ -3,5 +3,7 @@
 #include "predik/multibody/urdf.hpp"
 
 namespace predik_test {
-std::size_t links_from_second_tu(const std::string& xml) { return predik::load_urdf_string(xml, "tu2.urdf").links().size(); }
+std::size_t links_from_second_tu(const std::string& xml) {
+  return predik::load_urdf_string(xml, "tu2.urdf").links().size();
+}
 }  // namespace predik_test

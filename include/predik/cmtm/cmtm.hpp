@@ -31,7 +31,7 @@ class Cmtm {
   static constexpr int size = 6 * (Order + 1);
   using Matrix6 = Eigen::Matrix<Scalar, 6, 6>;
   using Vector6 = Eigen::Matrix<Scalar, 6, 1>;
-  using Dense = Eigen::Matrix<Scalar, Eigen::Dynamic, Eigen::Dynamic>;   ///< size x size
+  using Dense = Eigen::Matrix<Scalar, Eigen::Dynamic, Eigen::Dynamic>;  ///< size x size
   /// body velocity and its derivatives: v[k] = v^{(k)}, k = 0..Order-1 (local frame)
   using BodyVelocities = std::array<Vector6, static_cast<std::size_t>(Order > 0 ? Order : 1)>;
 
@@ -44,7 +44,7 @@ class Cmtm {
   /// T(A) from a transform and its local body velocity derivatives (Eq. 30
   /// for Order = 2).
   Cmtm(const Transform<Scalar>& A, const BodyVelocities& v) {
-    std::array<Matrix6, Order + 1> D;   // A^{(k)}
+    std::array<Matrix6, Order + 1> D;  // A^{(k)}
     D[0] = A.matrix6();
     std::array<Matrix6, Order> X;
     for (int k = 0; k < Order; ++k) X[k] = cross6(v[static_cast<std::size_t>(k)]);

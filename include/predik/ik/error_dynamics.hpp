@@ -18,13 +18,13 @@ Eigen::Matrix<Scalar, 3, 1> rotation_log(const Eigen::Matrix<Scalar, 3, 3>& R) {
   using std::atan2;
   using std::sqrt;
   Eigen::Matrix<Scalar, 3, 1> w(R(2, 1) - R(1, 2), R(0, 2) - R(2, 0), R(1, 0) - R(0, 1));
-  w *= Scalar(0.5);   // sin(theta) * axis
+  w *= Scalar(0.5);  // sin(theta) * axis
   const Scalar c = Scalar(0.5) * (R(0, 0) + R(1, 1) + R(2, 2) - Scalar(1));
   const Scalar s = sqrt(w.squaredNorm());
   const Scalar theta = atan2(s, c);
   if (c > Scalar(-0.99)) {
     if (s > Scalar(1e-6)) return (theta / s) * w;
-    return (Scalar(1) + s * s / Scalar(6)) * w;   // theta / sin(theta) for a small angle
+    return (Scalar(1) + s * s / Scalar(6)) * w;  // theta / sin(theta) for a small angle
   }
   // Near pi: the axis from the symmetric part, R + R^T - 2 cos(theta) I = 2 (1 - cos(theta)) a a^T,
   // its sign from the skew part (which vanishes only at theta = pi exactly, where both signs are right).
@@ -41,7 +41,8 @@ Eigen::Matrix<Scalar, 3, 1> rotation_log(const Eigen::Matrix<Scalar, 3, 3>& R) {
 
 /// Full-pose error (6): [log(R_hat R^T)^vee; p_hat - p], both world-aligned, desired minus actual.
 template <class Scalar>
-Eigen::Matrix<Scalar, 6, 1> pose_error(const Transform<Scalar>& world_T_desired, const Transform<Scalar>& world_T_frame) {
+Eigen::Matrix<Scalar, 6, 1> pose_error(const Transform<Scalar>& world_T_desired,
+                                       const Transform<Scalar>& world_T_frame) {
   Eigen::Matrix<Scalar, 6, 1> e;
   const Eigen::Matrix<Scalar, 3, 3> R_err = world_T_desired.R * world_T_frame.R.transpose();
   e.template head<3>() = rotation_log(R_err);

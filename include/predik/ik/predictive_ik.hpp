@@ -143,9 +143,9 @@ concept IkModel = requires(const M& m) {
 template <class Scalar>
 struct IkStepResult {
   QpStatus status = QpStatus::invalid_input;
-  bool advanced = false;        ///< the state moved to t + dt (only when status == optimal)
-  int iterations = 0;           ///< solver iterations
-  Scalar objective = Scalar(0); ///< QP objective (without constant terms)
+  bool advanced = false;         ///< the state moved to t + dt (only when status == optimal)
+  int iterations = 0;            ///< solver iterations
+  Scalar objective = Scalar(0);  ///< QP objective (without constant terms)
 };
 
 template <IkModel Model, TrajectoryParameterization Param, QpSolver Solver>
@@ -169,8 +169,8 @@ class PredictiveIK {
 
   struct Settings {
     JacobianPrediction jacobian_prediction = JacobianPrediction::second_order;
-    bool eliminate_slack = false;   ///< substitute s = J_hat qdot - b into the cost
-    bool warm_start = true;         ///< warm-start each solve from the previous working set
+    bool eliminate_slack = false;  ///< substitute s = J_hat qdot - b into the cost
+    bool warm_start = true;        ///< warm-start each solve from the previous working set
     /// Diagonal weights (nv each); empty means zero. posture: q_ref of the Q_q term (empty: zero).
     VectorX posture_weight, posture, velocity_weight, acceleration_weight;
     /// Limits (nv each); empty means the model's. +-infinity disables a side.
@@ -188,7 +188,8 @@ class PredictiveIK {
   PredictiveIK(const Model& model, Param param, std::vector<Task<Scalar>> tasks, Settings settings = {})
       : model_(model), data_(model), param_(std::move(param)), settings_(std::move(settings)) {
     n_ = Eigen::Index(model_.nv());
-    if (NV != Eigen::Dynamic && n_ != NV) throw std::invalid_argument("PredictiveIK: model.nv() differs from Model::NV");
+    if (NV != Eigen::Dynamic && n_ != NV)
+      throw std::invalid_argument("PredictiveIK: model.nv() differs from Model::NV");
     if (tasks.empty()) throw std::invalid_argument("PredictiveIK: no task");
     m_ = 0;
     for (std::size_t i = 0; i < tasks.size(); ++i) {
@@ -207,7 +208,9 @@ class PredictiveIK {
     }
     // a tree computes only what the tasks need: the root paths of their
     // frames (a humanoid's legs are skipped when the tasks are its hands)
-    if constexpr (requires(typename Model::Data& d, std::span<const std::size_t> f) { d.set_active_frames(model, f); }) {
+    if constexpr (requires(typename Model::Data & d, std::span<const std::size_t> f) {
+                    d.set_active_frames(model, f);
+                  }) {
       std::vector<std::size_t> frames;
       for (const auto& t : tasks_) frames.push_back(static_cast<std::size_t>(t.frame));
       data_.set_active_frames(model_, frames);
@@ -232,7 +235,8 @@ class PredictiveIK {
       if (!(settings_.position_lower[k] <= settings_.position_upper[k]))
         throw std::invalid_argument("PredictiveIK: position_lower > position_upper at coordinate " + std::to_string(k));
       if (!(settings_.velocity_limit[k] >= Scalar(0)) || !(settings_.acceleration_limit[k] >= Scalar(0)))
-        throw std::invalid_argument("PredictiveIK: negative velocity or acceleration limit at coordinate " + std::to_string(k));
+        throw std::invalid_argument("PredictiveIK: negative velocity or acceleration limit at coordinate " +
+                                    std::to_string(k));
     }
     lo_[0] = settings_.position_lower;
     hi_[0] = settings_.position_upper;
@@ -355,11 +359,11 @@ class PredictiveIK {
     FrameIndex frame;
     std::array<int, 6> rows;
     int count;
-    Eigen::Index offset;   ///< first row of this task within one instant's m rows
+    Eigen::Index offset;  ///< first row of this task within one instant's m rows
     Scalar gain;
     Scalar slack_weight;
     ReferenceFunction<Scalar> reference;
-    std::array<Jacobian, 3> jacobians;   ///< J, Jdot, Jddot at t_0
+    std::array<Jacobian, 3> jacobians;  ///< J, Jdot, Jddot at t_0
     Vector6 error = Vector6::Zero();
   };
 
@@ -415,7 +419,8 @@ class PredictiveIK {
     for (int j = 0; j < P; ++j) {
       const InstantTimes<Scalar>& tm = param_.times[j];
       for (auto& t : tasks_) {
-        predict_jacobian(settings_.jacobian_prediction, tm.jacobian, t.jacobians[0], t.jacobians[1], t.jacobians[2], Jhat_);
+        predict_jacobian(settings_.jacobian_prediction, tm.jacobian, t.jacobians[0], t.jacobians[1], t.jacobians[2],
+                         Jhat_);
         t.reference(state_.t + tm.reference, ref_);
         const Scalar decay = t.gain * exp(-t.gain * tm.error);
         for (int c = 0; c < t.count; ++c) {

@@ -36,15 +36,15 @@ struct TaskAxes {
   std::array<bool, 6> rows{};
   static TaskAxes of(TaskKind kind) {
     TaskAxes a;
-    for (int i = 0; i < 6; ++i)
-      a.rows[i] = kind == TaskKind::pose || (kind == TaskKind::orientation ? i < 3 : i >= 3);
+    for (int i = 0; i < 6; ++i) a.rows[i] = kind == TaskKind::pose || (kind == TaskKind::orientation ? i < 3 : i >= 3);
     return a;
   }
   /// Linear axes only, from a string of 'x', 'y', 'z' (e.g. "xy"); throws naming a bad character.
   static TaskAxes linear(const std::string& axes) {
     TaskAxes a;
     for (char ch : axes) {
-      if (ch < 'x' || ch > 'z') throw std::invalid_argument(std::string("TaskAxes::linear: bad axis '") + ch + "' in \"" + axes + "\"");
+      if (ch < 'x' || ch > 'z')
+        throw std::invalid_argument(std::string("TaskAxes::linear: bad axis '") + ch + "' in \"" + axes + "\"");
       a.rows[3 + (ch - 'x')] = true;
     }
     return a;
@@ -54,18 +54,22 @@ struct TaskAxes {
 
 template <class Scalar>
 struct Task {
-  std::string frame;                       ///< model.frame_index(frame)
+  std::string frame;  ///< model.frame_index(frame)
   TaskKind kind = TaskKind::pose;
   TaskAxes axes = TaskAxes::of(TaskKind::pose);
-  ReferenceFunction<Scalar> reference;     ///< desired placement and velocity at time t
-  Scalar gain = Scalar(10);                ///< K of edot = -K e (1/s)
-  Scalar slack_weight = Scalar(1000);      ///< lambda of Eq. 11
+  ReferenceFunction<Scalar> reference;  ///< desired placement and velocity at time t
+  Scalar gain = Scalar(10);             ///< K of edot = -K e (1/s)
+  Scalar slack_weight = Scalar(1000);   ///< lambda of Eq. 11
 
   Task() = default;
   Task(std::string frame_, TaskKind kind_, ReferenceFunction<Scalar> ref, Scalar gain_ = Scalar(10),
        Scalar slack_weight_ = Scalar(1000))
-      : frame(std::move(frame_)), kind(kind_), axes(TaskAxes::of(kind_)), reference(std::move(ref)),
-        gain(gain_), slack_weight(slack_weight_) {}
+      : frame(std::move(frame_)),
+        kind(kind_),
+        axes(TaskAxes::of(kind_)),
+        reference(std::move(ref)),
+        gain(gain_),
+        slack_weight(slack_weight_) {}
 };
 
 /// A reference sampled at increasing times: position and velocity interpolated

@@ -31,12 +31,12 @@ namespace predik {
 
 /// A QP read from JSON, with the metadata of the file.
 struct QpJsonFile {
-  QpProblem<double> problem;      ///< dynamic sizes
-  double r = 0.0;                 ///< constant term of the objective
-  std::string name;               ///< "name" (empty when absent)
-  std::optional<double> objective;          ///< known optimum (including r), when given
-  double objective_tolerance_rel = 1e-6;    ///< "objective_tolerance_rel" (default 1e-6)
-  std::vector<Eigen::Index> bound_rows;     ///< rows of the file turned into bounds
+  QpProblem<double> problem;              ///< dynamic sizes
+  double r = 0.0;                         ///< constant term of the objective
+  std::string name;                       ///< "name" (empty when absent)
+  std::optional<double> objective;        ///< known optimum (including r), when given
+  double objective_tolerance_rel = 1e-6;  ///< "objective_tolerance_rel" (default 1e-6)
+  std::vector<Eigen::Index> bound_rows;   ///< rows of the file turned into bounds
 };
 
 namespace detail {
@@ -66,8 +66,8 @@ inline const nlohmann::json& qp_json_array(const nlohmann::json& j, const char* 
   const auto& a = j.at(key);
   if (!a.is_array()) qp_json_error(source, std::string("key '") + key + "': expected an array");
   if (check_size && a.size() != expected)
-    qp_json_error(source, std::string("key '") + key + "': expected " + std::to_string(expected) +
-                              " entries, got " + std::to_string(a.size()));
+    qp_json_error(source, std::string("key '") + key + "': expected " + std::to_string(expected) + " entries, got " +
+                              std::to_string(a.size()));
   return a;
 }
 
@@ -98,11 +98,12 @@ inline QpJsonFile parse_qp_json(const nlohmann::json& j, const std::string& sour
   for (std::size_t i = 0; i < n; ++i) {
     const auto& row = P[i];
     if (!row.is_array() || row.size() != n)
-      qp_json_error(source, "key 'P' row " + std::to_string(i) + ": expected an array of " + std::to_string(n) +
-                                " numbers");
+      qp_json_error(source,
+                    "key 'P' row " + std::to_string(i) + ": expected an array of " + std::to_string(n) + " numbers");
     for (std::size_t k = 0; k < n; ++k) {
       const double v = qp_json_number(row[k], source, "P[" + std::to_string(i) + "][" + std::to_string(k) + "]", false);
-      if (!std::isfinite(v)) qp_json_error(source, "P[" + std::to_string(i) + "][" + std::to_string(k) + "]: not finite");
+      if (!std::isfinite(v))
+        qp_json_error(source, "P[" + std::to_string(i) + "][" + std::to_string(k) + "]: not finite");
       H(Eigen::Index(i), Eigen::Index(k)) = v;
     }
     g(Eigen::Index(i)) = qp_json_number(q[i], source, "q[" + std::to_string(i) + "]", false);
@@ -113,11 +114,12 @@ inline QpJsonFile parse_qp_json(const nlohmann::json& j, const std::string& sour
   for (std::size_t r = 0; r < m; ++r) {
     const auto& row = A[r];
     if (!row.is_array() || row.size() != n)
-      qp_json_error(source, "key 'A' row " + std::to_string(r) + ": expected an array of " + std::to_string(n) +
-                                " numbers");
+      qp_json_error(source,
+                    "key 'A' row " + std::to_string(r) + ": expected an array of " + std::to_string(n) + " numbers");
     for (std::size_t k = 0; k < n; ++k) {
       const double v = qp_json_number(row[k], source, "A[" + std::to_string(r) + "][" + std::to_string(k) + "]", false);
-      if (!std::isfinite(v)) qp_json_error(source, "A[" + std::to_string(r) + "][" + std::to_string(k) + "]: not finite");
+      if (!std::isfinite(v))
+        qp_json_error(source, "A[" + std::to_string(r) + "][" + std::to_string(k) + "]: not finite");
       Am(Eigen::Index(r), Eigen::Index(k)) = v;
     }
     double lo = qp_json_number(l[r], source, "l[" + std::to_string(r) + "]", true);
@@ -127,7 +129,8 @@ inline QpJsonFile parse_qp_json(const nlohmann::json& j, const std::string& sour
     if (lo == inf) qp_json_error(source, "l[" + std::to_string(r) + "]: +infinity as a lower bound");
     if (hi == -inf) qp_json_error(source, "u[" + std::to_string(r) + "]: -infinity as an upper bound");
     if (lo > hi)
-      qp_json_error(source, "row " + std::to_string(r) + ": l = " + std::to_string(lo) + " > u = " + std::to_string(hi));
+      qp_json_error(source,
+                    "row " + std::to_string(r) + ": l = " + std::to_string(lo) + " > u = " + std::to_string(hi));
     lv(Eigen::Index(r)) = lo;
     uv(Eigen::Index(r)) = hi;
   }
@@ -147,7 +150,10 @@ inline QpJsonFile parse_qp_json(const nlohmann::json& j, const std::string& sour
     for (Eigen::Index r = 0; r < Eigen::Index(m); ++r) {
       Eigen::Index nz = 0, col = -1;
       for (Eigen::Index k = 0; k < Eigen::Index(n); ++k)
-        if (Am(r, k) != 0.0) { ++nz; col = k; }
+        if (Am(r, k) != 0.0) {
+          ++nz;
+          col = k;
+        }
       if (nz != 1) continue;
       const double a = Am(r, col);
       double lo = a > 0 ? lv(r) / a : uv(r) / a;

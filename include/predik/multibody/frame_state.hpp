@@ -20,7 +20,7 @@ inline constexpr int kMaxDerivativeOrder = 4;
 
 template <class Scalar>
 struct FrameState {
-  Transform<Scalar> pose;   ///< world_T_frame
+  Transform<Scalar> pose;  ///< world_T_frame
   /// dp[k] = d^{k+1} p / dt^{k+1} of the frame origin (world), k = 0..kMax-1
   std::array<Vector3<Scalar>, kMaxDerivativeOrder> dp;
   /// w[k] = d^k omega / dt^k of the frame's world angular velocity, k = 0..kMax-1
@@ -33,7 +33,9 @@ struct FrameState {
     for (auto& x : w) x.setZero();
   }
   /// k-th derivative of the origin position (k = 0 is the position).
-  const Vector3<Scalar>& position_derivative(int k) const { return k == 0 ? pose.p : dp[static_cast<std::size_t>(k - 1)]; }
+  const Vector3<Scalar>& position_derivative(int k) const {
+    return k == 0 ? pose.p : dp[static_cast<std::size_t>(k - 1)];
+  }
   /// [omega; pdot] (world-aligned at the origin), the twist that J maps dq to.
   Vector6<Scalar> velocity() const {
     Vector6<Scalar> v;

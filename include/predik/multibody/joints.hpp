@@ -26,10 +26,14 @@ struct RevoluteAxis {
   static constexpr int nv = 1;
   /// unit axis in the joint frame
   template <class S>
-  static Vector3<S> local_axis() { return Vector3<S>::Unit(Axis); }
+  static Vector3<S> local_axis() {
+    return Vector3<S>::Unit(Axis);
+  }
   /// world axis z = M e_Axis
   template <class S>
-  Vector3<S> world_axis(const Matrix3<S>& M) const { return M.col(Axis); }
+  Vector3<S> world_axis(const Matrix3<S>& M) const {
+    return M.col(Axis);
+  }
   /// out = M * Rot(e_Axis, q) from (cos q, sin q), in structured form (12
   /// products); out must not alias M.
   template <class S>
@@ -48,9 +52,13 @@ struct PrismaticAxis {
   static constexpr JointType type = JointType::prismatic;
   static constexpr int nv = 1;
   template <class S>
-  static Vector3<S> local_axis() { return Vector3<S>::Unit(Axis); }
+  static Vector3<S> local_axis() {
+    return Vector3<S>::Unit(Axis);
+  }
   template <class S>
-  Vector3<S> world_axis(const Matrix3<S>& M) const { return M.col(Axis); }
+  Vector3<S> world_axis(const Matrix3<S>& M) const {
+    return M.col(Axis);
+  }
 };
 
 using RevoluteX = RevoluteAxis<0>;
@@ -66,7 +74,9 @@ struct Revolute {
   static constexpr int nv = 1;
   Eigen::Vector3d axis = Eigen::Vector3d::UnitZ();
   template <class S>
-  Vector3<S> world_axis(const Matrix3<S>& M) const { return M * axis.cast<S>(); }
+  Vector3<S> world_axis(const Matrix3<S>& M) const {
+    return M * axis.cast<S>();
+  }
   template <class S>
   void rotate(const Matrix3<S>& M, const S& c, const S& s, Matrix3<S>& out) const {
     detail_rotate(M, Vector3<S>(axis.cast<S>()), c, s, out);
@@ -97,7 +107,9 @@ struct Prismatic {
   static constexpr int nv = 1;
   Eigen::Vector3d axis = Eigen::Vector3d::UnitZ();
   template <class S>
-  Vector3<S> world_axis(const Matrix3<S>& M) const { return M * axis.cast<S>(); }
+  Vector3<S> world_axis(const Matrix3<S>& M) const {
+    return M * axis.cast<S>();
+  }
 };
 
 /// Rigid connection: no coordinate.

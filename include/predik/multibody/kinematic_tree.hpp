@@ -39,16 +39,16 @@ namespace predik {
 
 template <class Scalar>
 struct JointLimits {
-  Scalar lower = Scalar(-std::numeric_limits<double>::infinity());     ///< position (rad or m)
+  Scalar lower = Scalar(-std::numeric_limits<double>::infinity());  ///< position (rad or m)
   Scalar upper = Scalar(std::numeric_limits<double>::infinity());
-  Scalar velocity = Scalar(std::numeric_limits<double>::infinity());   ///< |dq| <= velocity
+  Scalar velocity = Scalar(std::numeric_limits<double>::infinity());  ///< |dq| <= velocity
   Scalar acceleration = Scalar(std::numeric_limits<double>::infinity());
   Scalar effort = Scalar(std::numeric_limits<double>::infinity());
 };
 
 template <class Scalar>
 struct MimicCoupling {
-  std::size_t master = 0;   ///< index of the master joint in KinematicTree::joints()
+  std::size_t master = 0;  ///< index of the master joint in KinematicTree::joints()
   Scalar multiplier = Scalar(1);
   Scalar offset = Scalar(0);
 };
@@ -60,7 +60,7 @@ struct TreeJoint {
   Eigen::Matrix<Scalar, 3, 1> axis = Eigen::Matrix<Scalar, 3, 1>::UnitZ();
   std::size_t parent_link = 0;
   std::size_t child_link = 0;
-  Transform<Scalar> placement;                 ///< parent_link_T_joint at q = 0
+  Transform<Scalar> placement;  ///< parent_link_T_joint at q = 0
   JointLimits<Scalar> limits;
   std::optional<MimicCoupling<Scalar>> mimic;  ///< set for a mimic joint
   int coordinate = -1;                         ///< index in q, -1 for fixed / mimic (set by finalize)
@@ -69,7 +69,7 @@ struct TreeJoint {
 template <class Scalar>
 struct TreeLink {
   std::string name;
-  int parent_joint = -1;   ///< -1 for the root link
+  int parent_joint = -1;  ///< -1 for the root link
 };
 
 template <class Scalar>
@@ -104,16 +104,15 @@ class KinematicTree {
     using std::isfinite;
     using std::sqrt;
     const std::string& n = joint.name;
-    auto fail = [&](const std::string& why) {
-      throw std::invalid_argument("joint '" + n + "': " + why);
-    };
+    auto fail = [&](const std::string& why) { throw std::invalid_argument("joint '" + n + "': " + why); };
     for (const auto& j : joints_)
       if (j.name == n) fail("duplicate joint name");
     if (joint.parent_link >= links_.size())
       fail("parent link index " + std::to_string(joint.parent_link) + " does not exist");
     if (joint.child_link >= links_.size())
       fail("child link index " + std::to_string(joint.child_link) + " does not exist");
-    if (joint.child_link == joint.parent_link) fail("parent and child are the same link '" + links_[joint.child_link].name + "'");
+    if (joint.child_link == joint.parent_link)
+      fail("parent and child are the same link '" + links_[joint.child_link].name + "'");
     if (joint.child_link == 0) fail("child is the root link '" + links_[0].name + "'");
     if (links_[joint.child_link].parent_joint >= 0)
       fail("child link '" + links_[joint.child_link].name + "' already has parent joint '" +
@@ -146,7 +145,8 @@ class KinematicTree {
       if (!j.mimic) continue;
       const std::size_t m = j.mimic->master;
       if (m >= joints_.size())
-        throw std::invalid_argument("joint '" + j.name + "': mimic master index " + std::to_string(m) + " does not exist");
+        throw std::invalid_argument("joint '" + j.name + "': mimic master index " + std::to_string(m) +
+                                    " does not exist");
       if (m == i) throw std::invalid_argument("joint '" + j.name + "': mimics itself");
       if (j.type == JointType::fixed)
         throw std::invalid_argument("joint '" + j.name + "': a fixed joint cannot be a mimic joint");
@@ -161,7 +161,8 @@ class KinematicTree {
     // reachability: walk each link up to the root
     for (std::size_t l = 1; l < links_.size(); ++l)
       if (links_[l].parent_joint < 0)
-        throw std::invalid_argument("link '" + links_[l].name + "' is not reachable from the root link '" + links_[0].name + "'");
+        throw std::invalid_argument("link '" + links_[l].name + "' is not reachable from the root link '" +
+                                    links_[0].name + "'");
     // topological order: BFS from the root over the child lists
     std::vector<std::vector<std::size_t>> children(links_.size());
     for (std::size_t i = 0; i < joints_.size(); ++i) children[joints_[i].parent_link].push_back(i);
@@ -183,8 +184,8 @@ class KinematicTree {
     }
     for (std::size_t l = 0; l < links_.size(); ++l)
       if (!seen[l])
-        throw std::invalid_argument("link '" + links_[l].name + "' is not reachable from the root link '" + links_[0].name +
-                                    "' (loop?)");
+        throw std::invalid_argument("link '" + links_[l].name + "' is not reachable from the root link '" +
+                                    links_[0].name + "' (loop?)");
     int c = 0;
     for (auto& j : joints_) j.coordinate = (j.type != JointType::fixed && !j.mimic) ? c++ : -1;
     nv_ = c;
@@ -304,9 +305,15 @@ class KinematicTree {
     throw std::invalid_argument("unknown frame '" + std::string(link_name) + "'");
   }
 
-  VectorX position_lower() const { return per_coordinate([](const JointLimits<Scalar>& l) { return l.lower; }); }
-  VectorX position_upper() const { return per_coordinate([](const JointLimits<Scalar>& l) { return l.upper; }); }
-  VectorX velocity_limit() const { return per_coordinate([](const JointLimits<Scalar>& l) { return l.velocity; }); }
+  VectorX position_lower() const {
+    return per_coordinate([](const JointLimits<Scalar>& l) { return l.lower; });
+  }
+  VectorX position_upper() const {
+    return per_coordinate([](const JointLimits<Scalar>& l) { return l.upper; });
+  }
+  VectorX velocity_limit() const {
+    return per_coordinate([](const JointLimits<Scalar>& l) { return l.velocity; });
+  }
   VectorX acceleration_limit() const {
     return per_coordinate([](const JointLimits<Scalar>& l) { return l.acceleration; });
   }
@@ -335,11 +342,15 @@ class KinematicTree {
  private:
   template <class S>
   static double as_double(const S& x) {
-    if constexpr (std::is_arithmetic_v<S>) return static_cast<double>(x);
-    else return as_double(x.a);   // ceres::Jet
+    if constexpr (std::is_arithmetic_v<S>)
+      return static_cast<double>(x);
+    else
+      return as_double(x.a);  // ceres::Jet
   }
   template <class S>
-  static bool finite(const S& x) { return std::isfinite(as_double(x)); }
+  static bool finite(const S& x) {
+    return std::isfinite(as_double(x));
+  }
 
   /// k when the unit axis a is +-e_k within 1e-14 (double and float only: a
   /// Jet axis keeps its derivative parts on the general path); the axis is
@@ -407,10 +418,10 @@ struct KinematicTreeData {
       simd.cos.assign(detail::padded_lanes(nj), 0.0);
     }
   }
-  std::vector<FrameState<Scalar>> link;          ///< per link (= frame), world motion
-  std::vector<AxisDerivatives<Scalar>> axis;     ///< per joint, world axis derivatives
-  std::array<VectorX, kMaxDerivativeOrder + 1> qd;   ///< last q, dq, ... given to forward_kinematics
-  int order = -1;                                ///< derivative order of the last forward_kinematics
+  std::vector<FrameState<Scalar>> link;             ///< per link (= frame), world motion
+  std::vector<AxisDerivatives<Scalar>> axis;        ///< per joint, world axis derivatives
+  std::array<VectorX, kMaxDerivativeOrder + 1> qd;  ///< last q, dq, ... given to forward_kinematics
+  int order = -1;                                   ///< derivative order of the last forward_kinematics
 
   /// Restricts forward_kinematics to the links that move `frames` (their root
   /// paths): a controller that needs one or two frames of a large tree (a
@@ -427,14 +438,15 @@ struct KinematicTreeData {
     std::vector<char> moving(model.links().size(), 0);
     for (const std::size_t f : frames)
       for (int l = static_cast<int>(model.anchor(f)); l > 0; l = model.parent_link(static_cast<std::size_t>(l)))
-        if (model.anchor(static_cast<std::size_t>(l)) == static_cast<std::size_t>(l)) moving[static_cast<std::size_t>(l)] = 1;
+        if (model.anchor(static_cast<std::size_t>(l)) == static_cast<std::size_t>(l))
+          moving[static_cast<std::size_t>(l)] = 1;
     active_joints.clear();
     for (const std::size_t j : model.moving_joints())
       if (moving[model.joints()[j].child_link]) active_joints.push_back(j);
     active_attached.clear();
     moving[0] = 1;
     for (const std::size_t f : frames)
-      if (!moving[f]) {   // a rigidly attached frame
+      if (!moving[f]) {  // a rigidly attached frame
         moving[f] = 1;
         active_attached.push_back(f);
       }
@@ -461,10 +473,10 @@ struct KinematicTreeData {
   struct NoSlots {};
   std::conditional_t<std::is_same_v<Scalar, double>, Slots, NoSlots> simd{};
 
-  bool restricted = false;                 ///< set_active_frames in effect
-  std::vector<std::size_t> active_joints;  ///< moving joints computed when restricted (parents first)
+  bool restricted = false;                   ///< set_active_frames in effect
+  std::vector<std::size_t> active_joints;    ///< moving joints computed when restricted (parents first)
   std::vector<std::size_t> active_attached;  ///< rigidly attached links computed when restricted
-  std::vector<char> active_link;           ///< per link, computed when restricted
+  std::vector<char> active_link;             ///< per link, computed when restricted
 };
 
 namespace detail {
@@ -501,7 +513,7 @@ inline void tree_fk_simd(const KinematicTree<double>& model, KinematicTreeData<d
     const double q = data.qd[0][model.driving_coordinate(list[l])];
     S.angle[l] = jt.mimic ? jt.mimic->multiplier * q + jt.mimic->offset : q;
   }
-  sincos_block(S.angle.data(), S.sin.data(), S.cos.data(), n);   // all angles at once, in vector lanes
+  sincos_block(S.angle.data(), S.sin.data(), S.cos.data(), n);  // all angles at once, in vector lanes
   data.link[0].set_identity();
   simd::Motion<K> carry = simd::Motion<K>::identity();
   std::size_t carry_link = 0;
@@ -532,17 +544,33 @@ inline void tree_fk_simd(const KinematicTree<double>& model, KinematicTreeData<d
     using simd::StepKind;
     if (jt.type == JointType::revolute) {
       switch (a) {
-        case 0: simd::joint_step<K, StepKind::revolute, 0>(parent, m0, m1, m2, r0, q, cs, sn, sign, axis, child, z); break;
-        case 1: simd::joint_step<K, StepKind::revolute, 1>(parent, m0, m1, m2, r0, q, cs, sn, sign, axis, child, z); break;
-        case 2: simd::joint_step<K, StepKind::revolute, 2>(parent, m0, m1, m2, r0, q, cs, sn, sign, axis, child, z); break;
-        default: simd::joint_step<K, StepKind::revolute, -1>(parent, m0, m1, m2, r0, q, cs, sn, sign, axis, child, z); break;
+        case 0:
+          simd::joint_step<K, StepKind::revolute, 0>(parent, m0, m1, m2, r0, q, cs, sn, sign, axis, child, z);
+          break;
+        case 1:
+          simd::joint_step<K, StepKind::revolute, 1>(parent, m0, m1, m2, r0, q, cs, sn, sign, axis, child, z);
+          break;
+        case 2:
+          simd::joint_step<K, StepKind::revolute, 2>(parent, m0, m1, m2, r0, q, cs, sn, sign, axis, child, z);
+          break;
+        default:
+          simd::joint_step<K, StepKind::revolute, -1>(parent, m0, m1, m2, r0, q, cs, sn, sign, axis, child, z);
+          break;
       }
     } else {
       switch (a) {
-        case 0: simd::joint_step<K, StepKind::prismatic, 0>(parent, m0, m1, m2, r0, q, cs, sn, sign, axis, child, z); break;
-        case 1: simd::joint_step<K, StepKind::prismatic, 1>(parent, m0, m1, m2, r0, q, cs, sn, sign, axis, child, z); break;
-        case 2: simd::joint_step<K, StepKind::prismatic, 2>(parent, m0, m1, m2, r0, q, cs, sn, sign, axis, child, z); break;
-        default: simd::joint_step<K, StepKind::prismatic, -1>(parent, m0, m1, m2, r0, q, cs, sn, sign, axis, child, z); break;
+        case 0:
+          simd::joint_step<K, StepKind::prismatic, 0>(parent, m0, m1, m2, r0, q, cs, sn, sign, axis, child, z);
+          break;
+        case 1:
+          simd::joint_step<K, StepKind::prismatic, 1>(parent, m0, m1, m2, r0, q, cs, sn, sign, axis, child, z);
+          break;
+        case 2:
+          simd::joint_step<K, StepKind::prismatic, 2>(parent, m0, m1, m2, r0, q, cs, sn, sign, axis, child, z);
+          break;
+        default:
+          simd::joint_step<K, StepKind::prismatic, -1>(parent, m0, m1, m2, r0, q, cs, sn, sign, axis, child, z);
+          break;
       }
     }
     simd::write_state<K>(child, data.link[jt.child_link]);
@@ -587,17 +615,33 @@ inline void tree_fk(const KinematicTree<Scalar>& model, KinematicTreeData<Scalar
     const Scalar sign = a >= 0 ? jt.axis[a] : Scalar(1);
     if (jt.type == JointType::revolute) {
       switch (a) {
-        case 0: joint_step<K>(AlignedRevolute<0, Scalar>{sign}, placement, rot, qd, parent, child, z); break;
-        case 1: joint_step<K>(AlignedRevolute<1, Scalar>{sign}, placement, rot, qd, parent, child, z); break;
-        case 2: joint_step<K>(AlignedRevolute<2, Scalar>{sign}, placement, rot, qd, parent, child, z); break;
-        default: joint_step<K>(RuntimeRevolute<Scalar>{&jt.axis}, placement, rot, qd, parent, child, z); break;
+        case 0:
+          joint_step<K>(AlignedRevolute<0, Scalar>{sign}, placement, rot, qd, parent, child, z);
+          break;
+        case 1:
+          joint_step<K>(AlignedRevolute<1, Scalar>{sign}, placement, rot, qd, parent, child, z);
+          break;
+        case 2:
+          joint_step<K>(AlignedRevolute<2, Scalar>{sign}, placement, rot, qd, parent, child, z);
+          break;
+        default:
+          joint_step<K>(RuntimeRevolute<Scalar>{&jt.axis}, placement, rot, qd, parent, child, z);
+          break;
       }
     } else {
       switch (a) {
-        case 0: joint_step<K>(AlignedPrismatic<0, Scalar>{sign}, placement, rot, qd, parent, child, z); break;
-        case 1: joint_step<K>(AlignedPrismatic<1, Scalar>{sign}, placement, rot, qd, parent, child, z); break;
-        case 2: joint_step<K>(AlignedPrismatic<2, Scalar>{sign}, placement, rot, qd, parent, child, z); break;
-        default: joint_step<K>(RuntimePrismatic<Scalar>{&jt.axis}, placement, rot, qd, parent, child, z); break;
+        case 0:
+          joint_step<K>(AlignedPrismatic<0, Scalar>{sign}, placement, rot, qd, parent, child, z);
+          break;
+        case 1:
+          joint_step<K>(AlignedPrismatic<1, Scalar>{sign}, placement, rot, qd, parent, child, z);
+          break;
+        case 2:
+          joint_step<K>(AlignedPrismatic<2, Scalar>{sign}, placement, rot, qd, parent, child, z);
+          break;
+        default:
+          joint_step<K>(RuntimePrismatic<Scalar>{&jt.axis}, placement, rot, qd, parent, child, z);
+          break;
       }
     }
   }
@@ -613,7 +657,8 @@ inline void tree_check(const KinematicTree<Scalar>& model, const KinematicTreeDa
 }
 
 template <class Scalar>
-inline void tree_check_active(const KinematicTree<Scalar>& model, const KinematicTreeData<Scalar>& data, std::size_t frame) {
+inline void tree_check_active(const KinematicTree<Scalar>& model, const KinematicTreeData<Scalar>& data,
+                              std::size_t frame) {
   if (!data.is_active(frame))
     throw std::invalid_argument("frame '" + model.links()[frame].name +
                                 "' is not among the active frames of this Data (set_active_frames)");
@@ -644,9 +689,8 @@ void forward_kinematics(const KinematicTree<Scalar>& model, KinematicTreeData<Sc
 
 /// Forward kinematics from (q, dq, ...): as many derivatives as arguments (1 to 5).
 template <class Scalar, class... V>
-  requires(sizeof...(V) >= 1 && sizeof...(V) <= kMaxDerivativeOrder + 1)
-void forward_kinematics(const KinematicTree<Scalar>& model, KinematicTreeData<Scalar>& data,
-                        const Eigen::MatrixBase<V>&... qd) {
+requires(sizeof...(V) >= 1 && sizeof...(V) <= kMaxDerivativeOrder + 1) void forward_kinematics(
+    const KinematicTree<Scalar>& model, KinematicTreeData<Scalar>& data, const Eigen::MatrixBase<V>&... qd) {
   detail::tree_check(model, data);
   std::size_t k = 0;
   (detail::tree_store(model, data, k++, qd), ...);
@@ -678,7 +722,7 @@ void frame_jacobians(const KinematicTree<Scalar>& model, const KinematicTreeData
     using detail::simd::v4;
     v4 pf[Order + 1];
     for (int k = 0; k <= Order; ++k) pf[k] = detail::simd::load3(f.position_derivative(k).data());
-    for (const std::size_t ju : model.support(frame)) {   // non-mimic joints first: assigned, then mimic ones added
+    for (const std::size_t ju : model.support(frame)) {  // non-mimic joints first: assigned, then mimic ones added
       const TreeJoint<Scalar>& jt = joints[ju];
       const int c = model.driving_coordinate(ju);
       const detail::Slot4* zs = data.simd.z[ju].data();
@@ -700,7 +744,7 @@ void frame_jacobians(const KinematicTree<Scalar>& model, const KinematicTreeData
     return;
   }
 #endif
-  for (const std::size_t ju : model.support(frame)) {   // non-mimic joints first: assigned, then mimic ones added
+  for (const std::size_t ju : model.support(frame)) {  // non-mimic joints first: assigned, then mimic ones added
     const TreeJoint<Scalar>& jt = joints[ju];
     const int c = model.driving_coordinate(ju);
     const FrameState<Scalar>& js = data.link[jt.child_link];

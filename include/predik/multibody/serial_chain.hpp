@@ -61,8 +61,8 @@ class SerialChain {
     std::array<FrameState<Scalar>, num_joints + 1> link{};   ///< link[0] base, link[i+1] frame of joint i
     std::array<AxisDerivatives<Scalar>, num_joints> axis{};  ///< world axis derivatives per joint
     std::array<FrameState<Scalar>, max_extra_frames> extra{};
-    std::array<Vector, kMaxDerivativeOrder + 1> qd{};        ///< last q, dq, ... given to forward_kinematics
-    int order = -1;                                          ///< derivative order of the last forward_kinematics
+    std::array<Vector, kMaxDerivativeOrder + 1> qd{};  ///< last q, dq, ... given to forward_kinematics
+    int order = -1;                                    ///< derivative order of the last forward_kinematics
     /// State of the vector path (detail/simd_kinematics.hpp, double only):
     /// axis derivatives of joint i, origin derivatives of link i.
     struct Slots {
@@ -108,7 +108,8 @@ class SerialChain {
                                   " extra frames");
     for (std::size_t f = 0; f < num_frames(); ++f)
       if (frame_name(f) == name) throw std::invalid_argument("add_frame: duplicate frame name '" + name + "'");
-    extra_[num_extra_] = ExtraFrame{std::move(name), parent_joint_index, placement, detail::classify_rotation(placement.R)};
+    extra_[num_extra_] =
+        ExtraFrame{std::move(name), parent_joint_index, placement, detail::classify_rotation(placement.R)};
     return num_joints + 1 + num_extra_++;
   }
 
@@ -137,7 +138,8 @@ class SerialChain {
   /// Renames joint i (pack index, fixed joints included) or frame f.
   void set_joint_name(std::size_t i, std::string name) { joint_name_.at(i) = std::move(name); }
   void set_link_name(std::size_t link, std::string name) {
-    if (link > num_joints) throw std::invalid_argument("set_link_name: link index " + std::to_string(link) + " out of range");
+    if (link > num_joints)
+      throw std::invalid_argument("set_link_name: link index " + std::to_string(link) + " out of range");
     frame_name_[link] = std::move(name);
   }
 
@@ -231,14 +233,14 @@ namespace detail {
 #if PREDIK_SIMD_AVX2
 /// serial_fk for double in vector registers (detail/simd_kinematics.hpp).
 template <int K, class... Joints, std::size_t... I>
-inline void serial_fk_simd(const SerialChain<double, Joints...>& model, typename SerialChain<double, Joints...>::Data& data,
-                           std::index_sequence<I...>) {
+inline void serial_fk_simd(const SerialChain<double, Joints...>& model,
+                           typename SerialChain<double, Joints...>::Data& data, std::index_sequence<I...>) {
   using Chain = SerialChain<double, Joints...>;
   using simd::v4;
   constexpr std::size_t N = Chain::num_joints;
   double qs[padded_lanes(N)] = {}, sn[padded_lanes(N)], cs[padded_lanes(N)];
   for (std::size_t i = 0; i < N; ++i) qs[i] = Chain::coordinate[i] >= 0 ? data.qd[0][Chain::coordinate[i]] : 0.0;
-  sincos_block(qs, sn, cs, padded_lanes(N));   // all angles at once, in vector lanes
+  sincos_block(qs, sn, cs, padded_lanes(N));  // all angles at once, in vector lanes
   simd::Motion<K> parent = simd::Motion<K>::identity();
   for (int k = 0; k <= K; ++k) simd::store(data.simd.p[0][static_cast<std::size_t>(k)], simd::broadcast(0));
   const auto step = [&](auto index) {
@@ -314,7 +316,8 @@ inline void serial_fk(const SerialChain<Scalar, Joints...>& model, typename Seri
 }
 
 template <class Chain>
-inline const FrameState<typename Chain::Scalar>& serial_frame_state(const Chain& model, const typename Chain::Data& data,
+inline const FrameState<typename Chain::Scalar>& serial_frame_state(const Chain& model,
+                                                                    const typename Chain::Data& data,
                                                                     std::size_t frame) {
   if (frame >= model.num_frames())
     throw std::invalid_argument("frame index " + std::to_string(frame) + " out of range (" +
@@ -322,14 +325,14 @@ inline const FrameState<typename Chain::Scalar>& serial_frame_state(const Chain&
   return frame <= Chain::num_joints ? data.link[frame] : data.extra[frame - Chain::num_joints - 1];
 }
 
-
 }  // namespace detail
 
 /// Forward kinematics with q and its first K derivatives: `qd[k]` = q^{(k)}
 /// (size nv each). Fills the world placement, angular-velocity derivatives
 /// (orders 0..K-1) and origin-position derivatives (orders 0..K) of every frame.
 template <int K, class Scalar, class... Joints>
-void forward_kinematics(const SerialChain<Scalar, Joints...>& model, typename SerialChain<Scalar, Joints...>::Data& data,
+void forward_kinematics(const SerialChain<Scalar, Joints...>& model,
+                        typename SerialChain<Scalar, Joints...>::Data& data,
                         const std::array<typename SerialChain<Scalar, Joints...>::Vector, K + 1>& qd) {
   static_assert(K >= 0 && K <= kMaxDerivativeOrder);
   for (int k = 0; k <= K; ++k) data.qd[static_cast<std::size_t>(k)] = qd[static_cast<std::size_t>(k)];
@@ -338,9 +341,9 @@ void forward_kinematics(const SerialChain<Scalar, Joints...>& model, typename Se
 
 /// Forward kinematics from (q, dq, ...): as many derivatives as arguments (1 to 5).
 template <class Scalar, class... Joints, class... V>
-  requires(sizeof...(V) >= 1 && sizeof...(V) <= kMaxDerivativeOrder + 1)
-void forward_kinematics(const SerialChain<Scalar, Joints...>& model, typename SerialChain<Scalar, Joints...>::Data& data,
-                        const Eigen::MatrixBase<V>&... qd) {
+requires(sizeof...(V) >= 1 && sizeof...(V) <= kMaxDerivativeOrder + 1) void forward_kinematics(
+    const SerialChain<Scalar, Joints...>& model, typename SerialChain<Scalar, Joints...>::Data& data,
+    const Eigen::MatrixBase<V>&... qd) {
   std::size_t k = 0;
   ((data.qd[k++] = qd), ...);
   detail::serial_fk<static_cast<int>(sizeof...(V)) - 1>(model, data, std::make_index_sequence<sizeof...(Joints)>{});
@@ -350,16 +353,17 @@ void forward_kinematics(const SerialChain<Scalar, Joints...>& model, typename Se
 /// world-aligned at the frame origin (Eq. 24-25, 32). Needs forward_kinematics
 /// with at least Order derivatives of q.
 template <int Order, class Scalar, class... Joints>
-void frame_jacobians(const SerialChain<Scalar, Joints...>& model, const typename SerialChain<Scalar, Joints...>::Data& data,
-                     std::size_t frame, std::array<typename SerialChain<Scalar, Joints...>::Jacobian, Order + 1>& out) {
+void frame_jacobians(const SerialChain<Scalar, Joints...>& model,
+                     const typename SerialChain<Scalar, Joints...>::Data& data, std::size_t frame,
+                     std::array<typename SerialChain<Scalar, Joints...>::Jacobian, Order + 1>& out) {
   static_assert(Order >= 0 && Order <= kMaxDerivativeOrder);
   using Chain = SerialChain<Scalar, Joints...>;
   detail::check_order(Order, data.order);
   const FrameState<Scalar>& f = detail::serial_frame_state(model, data, frame);
-  const int support = model.frame_parent_joint(frame);   // joints 0..support move the frame
+  const int support = model.frame_parent_joint(frame);  // joints 0..support move the frame
   const Scalar one(1);
 #if PREDIK_SIMD_AVX2
-  constexpr bool vector_path = std::is_same_v<Scalar, double>;   // detail/simd_kinematics.hpp
+  constexpr bool vector_path = std::is_same_v<Scalar, double>;  // detail/simd_kinematics.hpp
   [[maybe_unused]] detail::simd::v4 pf[Order + 1];
   if constexpr (vector_path)
     for (int k = 0; k <= Order; ++k) pf[k] = detail::simd::load3(f.position_derivative(k).data());
@@ -383,9 +387,8 @@ void frame_jacobians(const SerialChain<Scalar, Joints...>& model, const typename
       }
     }
   };
-  [&]<std::size_t... I>(std::index_sequence<I...>) {
-    (column(std::integral_constant<std::size_t, I>{}), ...);
-  }(std::make_index_sequence<sizeof...(Joints)>{});
+  [&]<std::size_t... I>(std::index_sequence<I...>) { (column(std::integral_constant<std::size_t, I>{}), ...); }
+  (std::make_index_sequence<sizeof...(Joints)>{});
 }
 
 /// world_T_frame.

@@ -62,7 +62,8 @@ namespace detail {
 /// console_bridge's state is global: do not parse URDFs from several threads.
 class ConsoleBridgeCapture : public console_bridge::OutputHandler {
  public:
-  ConsoleBridgeCapture() : saved_handler_(console_bridge::getOutputHandler()), saved_level_(console_bridge::getLogLevel()) {
+  ConsoleBridgeCapture()
+      : saved_handler_(console_bridge::getOutputHandler()), saved_level_(console_bridge::getLogLevel()) {
     console_bridge::useOutputHandler(this);
     console_bridge::setLogLevel(console_bridge::CONSOLE_BRIDGE_LOG_ERROR);
   }
@@ -162,11 +163,13 @@ class UrdfValidator {
     const std::string* name = e.attribute("name");
     if (!name || name->empty()) fail(e, "<link> without a name");
     const auto [it, inserted] = links_.emplace(*name, &e);
-    if (!inserted) fail(e, "link " + quoted(*name) + " is defined twice (first on line " + std::to_string(it->second->line) + ")");
+    if (!inserted)
+      fail(e, "link " + quoted(*name) + " is defined twice (first on line " + std::to_string(it->second->line) + ")");
     link_order_.push_back(*name);
   }
 
-  const XmlElement& link_ref(const XmlElement& joint, const std::string& owner, const char* which, std::string& out) const {
+  const XmlElement& link_ref(const XmlElement& joint, const std::string& owner, const char* which,
+                             std::string& out) const {
     const XmlElement* ref = joint.child(which);
     if (!ref) fail(joint, owner + ": missing <" + which + " link=\"...\"/>");
     const std::string* link = ref->attribute("link");
@@ -189,9 +192,11 @@ class UrdfValidator {
     if (!type) fail(e, owner + ": no type attribute");
     r.type = *type;
     if (r.type == "floating" || r.type == "planar")
-      fail(e, owner + ": unsupported joint type " + quoted(r.type) + " (supported: revolute, continuous, prismatic, fixed)");
+      fail(e, owner + ": unsupported joint type " + quoted(r.type) +
+                  " (supported: revolute, continuous, prismatic, fixed)");
     if (r.type != "revolute" && r.type != "continuous" && r.type != "prismatic" && r.type != "fixed")
-      fail(e, owner + ": unknown joint type " + quoted(r.type) + " (supported: revolute, continuous, prismatic, fixed)");
+      fail(e,
+           owner + ": unknown joint type " + quoted(r.type) + " (supported: revolute, continuous, prismatic, fixed)");
     link_ref(e, owner, "parent", r.parent);
     const XmlElement& child = link_ref(e, owner, "child", r.child);
     if (r.parent == r.child) fail(child, owner + ": parent and child are the same link " + quoted(r.child));
@@ -221,7 +226,8 @@ class UrdfValidator {
       if (r.type != "continuous" && lower > upper)
         fail(*limit, owner + ": <limit> lower=\"" + *limit->attribute("lower") + "\" is above upper=\"" +
                          *limit->attribute("upper") + "\"");
-      if (velocity < 0) fail(*limit, owner + ": <limit> velocity=\"" + *limit->attribute("velocity") + "\" is negative");
+      if (velocity < 0)
+        fail(*limit, owner + ": <limit> velocity=\"" + *limit->attribute("velocity") + "\" is negative");
       if (effort < 0) fail(*limit, owner + ": <limit> effort=\"" + *limit->attribute("effort") + "\" is negative");
     }
     joints_.push_back(std::move(r));
@@ -234,7 +240,8 @@ class UrdfValidator {
     const std::string* master = mimic->attribute("joint");
     if (!master || master->empty()) fail(*mimic, owner + ": <mimic> without a joint attribute");
     if (*master == r.name) fail(*mimic, owner + ": <mimic joint=\"" + *master + "\"> mimics itself");
-    const auto it = std::find_if(joints_.begin(), joints_.end(), [&](const UrdfJointRecord& j) { return j.name == *master; });
+    const auto it =
+        std::find_if(joints_.begin(), joints_.end(), [&](const UrdfJointRecord& j) { return j.name == *master; });
     if (it == joints_.end()) fail(*mimic, owner + ": <mimic joint=\"" + *master + "\">: no joint of that name");
     if (r.type == "fixed") fail(*mimic, owner + ": a fixed joint cannot mimic " + quoted(*master));
     if (it->type == "fixed") fail(*mimic, owner + ": mimics the fixed joint " + quoted(*master));
@@ -341,15 +348,22 @@ inline KinematicTree<double> load_urdf_string(const std::string& xml, const std:
     j.axis = Eigen::Vector3d(joint->axis.x, joint->axis.y, joint->axis.z);
     switch (joint->type) {
       case urdf::Joint::REVOLUTE:
-      case urdf::Joint::CONTINUOUS: j.type = JointType::revolute; break;
-      case urdf::Joint::PRISMATIC: j.type = JointType::prismatic; break;
-      case urdf::Joint::FIXED: j.type = JointType::fixed; break;
-      default: check.fail(*rec.xml, "joint '" + rec.name + "': unsupported joint type '" + rec.type + "'");
+      case urdf::Joint::CONTINUOUS:
+        j.type = JointType::revolute;
+        break;
+      case urdf::Joint::PRISMATIC:
+        j.type = JointType::prismatic;
+        break;
+      case urdf::Joint::FIXED:
+        j.type = JointType::fixed;
+        break;
+      default:
+        check.fail(*rec.xml, "joint '" + rec.name + "': unsupported joint type '" + rec.type + "'");
     }
     if (joint->limits) {
       const auto& lim = *joint->limits;
       if (joint->type != urdf::Joint::CONTINUOUS) {
-        j.limits.lower = rec.has_lower ? lim.lower : 0.0;   // URDF's default is 0
+        j.limits.lower = rec.has_lower ? lim.lower : 0.0;  // URDF's default is 0
         j.limits.upper = rec.has_upper ? lim.upper : 0.0;
       }
       j.limits.velocity = rec.has_velocity ? lim.velocity : inf;
@@ -378,7 +392,8 @@ inline KinematicTree<double> load_urdf_string(const std::string& xml, const std:
 /// Loads the URDF file at `path`. Throws UrdfError naming the file.
 inline KinematicTree<double> load_urdf_file(const std::string& path) {
   std::error_code ec;
-  if (std::filesystem::is_directory(path, ec)) throw UrdfError("cannot read URDF file '" + path + "': it is a directory");
+  if (std::filesystem::is_directory(path, ec))
+    throw UrdfError("cannot read URDF file '" + path + "': it is a directory");
   std::ifstream in(path, std::ios::binary);
   if (!in) throw UrdfError("cannot open URDF file '" + path + "'");
   std::ostringstream text;

@@ -55,7 +55,7 @@ class XmlReader {
 
   /// Parses the whole document and returns its root element.
   XmlElement parse_document() {
-    if (s_.substr(0, 3) == "\xEF\xBB\xBF") pos_ = 3;   // UTF-8 byte order mark
+    if (s_.substr(0, 3) == "\xEF\xBB\xBF") pos_ = 3;  // UTF-8 byte order mark
     skip_misc(true);
     if (at_end()) fail("no root element");
     if (peek() != '<') fail("text before the root element");
@@ -83,9 +83,7 @@ class XmlReader {
     const auto u = static_cast<unsigned char>(c);
     return (c >= 'A' && c <= 'Z') || (c >= 'a' && c <= 'z') || c == '_' || c == ':' || u >= 0x80;
   }
-  static bool is_name_char(char c) {
-    return is_name_start(c) || (c >= '0' && c <= '9') || c == '-' || c == '.';
-  }
+  static bool is_name_char(char c) { return is_name_start(c) || (c >= '0' && c <= '9') || c == '-' || c == '.'; }
   void skip_space() {
     while (!at_end() && is_space(peek())) advance();
   }
@@ -102,18 +100,20 @@ class XmlReader {
   }
 
   void skip_comment() {
-    advance(4);   // "<!--"
+    advance(4);  // "<!--"
     skip_past("-->", "comment '<!--'");
   }
 
   void skip_doctype() {
     const int start_line = line_;
-    advance(9);   // "<!DOCTYPE"
+    advance(9);  // "<!DOCTYPE"
     int bracket = 0;
     while (!at_end()) {
       const char c = peek();
-      if (c == '[') ++bracket;
-      else if (c == ']') --bracket;
+      if (c == '[')
+        ++bracket;
+      else if (c == ']')
+        --bracket;
       else if (c == '>' && bracket <= 0) {
         advance();
         return;
@@ -128,10 +128,14 @@ class XmlReader {
   void skip_misc(bool prolog) {
     for (;;) {
       skip_space();
-      if (starts_with("<!--")) skip_comment();
-      else if (starts_with("<?")) skip_past("?>", "processing instruction '<?'");
-      else if (prolog && starts_with("<!DOCTYPE")) skip_doctype();
-      else return;
+      if (starts_with("<!--"))
+        skip_comment();
+      else if (starts_with("<?"))
+        skip_past("?>", "processing instruction '<?'");
+      else if (prolog && starts_with("<!DOCTYPE"))
+        skip_doctype();
+      else
+        return;
     }
   }
 
@@ -165,11 +169,16 @@ class XmlReader {
     const std::size_t semi = s_.find(';', pos_);
     if (semi == std::string_view::npos || semi - pos_ > 12) fail("malformed entity reference (a bare '&'?)");
     const std::string_view ent = s_.substr(pos_ + 1, semi - pos_ - 1);
-    if (ent == "amp") out += '&';
-    else if (ent == "lt") out += '<';
-    else if (ent == "gt") out += '>';
-    else if (ent == "quot") out += '"';
-    else if (ent == "apos") out += '\'';
+    if (ent == "amp")
+      out += '&';
+    else if (ent == "lt")
+      out += '<';
+    else if (ent == "gt")
+      out += '>';
+    else if (ent == "quot")
+      out += '"';
+    else if (ent == "apos")
+      out += '\'';
     else if (ent.size() >= 2 && ent[0] == '#') {
       const bool hex = ent[1] == 'x';
       std::uint32_t cp = 0;
@@ -177,9 +186,12 @@ class XmlReader {
       if (digits.empty()) fail("empty character reference");
       for (char c : digits) {
         int d = -1;
-        if (c >= '0' && c <= '9') d = c - '0';
-        else if (hex && c >= 'a' && c <= 'f') d = c - 'a' + 10;
-        else if (hex && c >= 'A' && c <= 'F') d = c - 'A' + 10;
+        if (c >= '0' && c <= '9')
+          d = c - '0';
+        else if (hex && c >= 'a' && c <= 'f')
+          d = c - 'a' + 10;
+        else if (hex && c >= 'A' && c <= 'F')
+          d = c - 'A' + 10;
         if (d < 0 || cp > 0x10FFFF) fail("malformed character reference '&" + std::string(ent) + ";'");
         cp = cp * (hex ? 16u : 10u) + static_cast<std::uint32_t>(d);
       }
@@ -211,14 +223,14 @@ class XmlReader {
       line_ = start_line;
       fail("unterminated attribute value");
     }
-    advance();   // closing quote
+    advance();  // closing quote
     return value;
   }
 
   void parse_element(XmlElement& e, int depth) {
     if (depth > max_depth) fail("elements nested too deeply");
     e.line = line_;
-    advance();   // '<'
+    advance();  // '<'
     e.name = parse_name("an element name after '<'");
     for (;;) {
       const bool had_space = !at_end() && is_space(peek());
@@ -259,16 +271,21 @@ class XmlReader {
         advance(2);
         const std::string closing = parse_name("an element name after '</'");
         if (closing != e.name)
-          fail("closing tag </" + closing + "> does not match <" + e.name + "> opened on line " + std::to_string(e.line));
+          fail("closing tag </" + closing + "> does not match <" + e.name + "> opened on line " +
+               std::to_string(e.line));
         skip_space();
         if (peek() != '>') fail("expected '>' after </" + closing);
         advance();
         return;
       }
-      if (starts_with("<!--")) skip_comment();
-      else if (starts_with("<![CDATA[")) skip_past("]]>", "CDATA section");
-      else if (starts_with("<?")) skip_past("?>", "processing instruction '<?'");
-      else if (starts_with("<!")) fail("unexpected '<!' inside <" + e.name + ">");
+      if (starts_with("<!--"))
+        skip_comment();
+      else if (starts_with("<![CDATA["))
+        skip_past("]]>", "CDATA section");
+      else if (starts_with("<?"))
+        skip_past("?>", "processing instruction '<?'");
+      else if (starts_with("<!"))
+        fail("unexpected '<!' inside <" + e.name + ">");
       else {
         e.children.emplace_back();
         parse_element(e.children.back(), depth + 1);

@@ -46,10 +46,10 @@ namespace predik {
 
 /// Extra diagnostics of the last ActiveSetSolver::solve (not part of the concept).
 struct ActiveSetInfo {
-  int outer_iterations = 0;   ///< proximal-point passes (1 when H is positive definite)
-  double rho = 0.0;           ///< proximal weight used (0 when H is positive definite)
-  bool factor_reused = false; ///< Cholesky factor reused from the previous solve
-  bool guess_verified = false; ///< warm start: the previous working set satisfied KKT directly (0 iterations)
+  int outer_iterations = 0;     ///< proximal-point passes (1 when H is positive definite)
+  double rho = 0.0;             ///< proximal weight used (0 when H is positive definite)
+  bool factor_reused = false;   ///< Cholesky factor reused from the previous solve
+  bool guess_verified = false;  ///< warm start: the previous working set satisfied KKT directly (0 iterations)
 };
 
 template <class Scalar_ = double, int N_ = Eigen::Dynamic, int M_ = Eigen::Dynamic>
@@ -124,8 +124,8 @@ class ActiveSetSolver {
     if (!valid_values(p, !reuse)) return fail(res, QpStatus::invalid_input, n, m);
     n_ = n;
     m_ = m;
-    if (res.x.size() != n || res.y_bounds.size() != n || res.y_rows.size() != m ||
-        res.active_bounds.size() != n || res.active_rows.size() != m) {
+    if (res.x.size() != n || res.y_bounds.size() != n || res.y_rows.size() != m || res.active_bounds.size() != n ||
+        res.active_rows.size() != m) {
       res.resize(n, m);
     }
 
@@ -149,7 +149,10 @@ class ActiveSetSolver {
       diag_ = true;
       for (Eigen::Index i = 0; i < n && diag_; ++i)
         for (Eigen::Index j = 0; j < i; ++j)
-          if (p.H(i, j) != Scalar(0)) { diag_ = false; break; }
+          if (p.H(i, j) != Scalar(0)) {
+            diag_ = false;
+            break;
+          }
       if (diag_)
         for (Eigen::Index i = 0; i < n; ++i) dinv_(i) = Scalar(1) / L_(i, i);
       Scalar lmin = std::numeric_limits<Scalar>::infinity(), lmax(0);
@@ -178,8 +181,10 @@ class ActiveSetSolver {
       info_.outer_iterations = 1;
     } else {
       // proximal-point outer loop
-      if (warm && res.x.allFinite()) xc_.head(n) = res.x;
-      else xc_.head(n).setZero();
+      if (warm && res.x.allFinite())
+        xc_.head(n) = res.x;
+      else
+        xc_.head(n).setZero();
       bool inner_warm = warm;
       Scalar prev_step = std::numeric_limits<Scalar>::infinity();
       int slow = 0;
@@ -189,7 +194,10 @@ class ActiveSetSolver {
         info_.outer_iterations = outer + 1;
         gk_.head(n) = p.g - rho_ * xc_.head(n);
         const QpStatus ist = dual_solve(p, res, inner_warm, iters);
-        if (ist != QpStatus::optimal) { st = ist; break; }
+        if (ist != QpStatus::optimal) {
+          st = ist;
+          break;
+        }
         store_working_set(p, res);
         inner_warm = true;
         v_.head(n) = x_.head(n) - xc_.head(n);
@@ -200,13 +208,19 @@ class ActiveSetSolver {
           st = QpStatus::optimal;
           break;
         }
-        if (step > Scalar(0.7) * prev_step) ++slow; else slow = 0;
+        if (step > Scalar(0.7) * prev_step)
+          ++slow;
+        else
+          slow = 0;
         prev_step = step;
         if ((slow >= 3 && recession(p, v_.head(n))) || !(xs < Scalar(1e15))) {
           st = QpStatus::unbounded_or_nonconvex;
           break;
         }
-        if (iters > settings_.max_iterations) { st = QpStatus::max_iterations; break; }
+        if (iters > settings_.max_iterations) {
+          st = QpStatus::max_iterations;
+          break;
+        }
       }
     }
     res.iterations = iters;
@@ -253,9 +267,12 @@ class ActiveSetSolver {
       const ActiveSide as = res.active_bounds(i);
       const Scalar l = p.lb(i), u = p.ub(i);
       int st = 0;
-      if (l == u) st = 2;
-      else if (as == ActiveSide::lower && l > -inf) st = 1;
-      else if (as == ActiveSide::upper && u < inf) st = -1;
+      if (l == u)
+        st = 2;
+      else if (as == ActiveSide::lower && l > -inf)
+        st = 1;
+      else if (as == ActiveSide::upper && u < inf)
+        st = -1;
       fix_(i) = st;
       if (st == 0) {
         free_(f++) = int(i);
@@ -271,16 +288,19 @@ class ActiveSetSolver {
       const ActiveSide as = res.active_rows(j);
       const Scalar l = p.lA(j), u = p.uA(j);
       int st = 0;
-      if (l == u) st = 2;
-      else if (as == ActiveSide::lower && l > -inf) st = 1;
-      else if (as == ActiveSide::upper && u < inf) st = -1;
+      if (l == u)
+        st = 2;
+      else if (as == ActiveSide::lower && l > -inf)
+        st = 1;
+      else if (as == ActiveSide::upper && u < inf)
+        st = -1;
       if (st == 0) continue;
       // more rows than free variables: dependent, left to the dual method (a zero
       // row is caught below by the pivot test of the Schur complement)
       if (kr >= f) return false;
       wrow_(kr) = int(j);
       act_side_(kr) = st;
-      bw_(kr) = st == -1 ? u : l;   // t_j
+      bw_(kr) = st == -1 ? u : l;  // t_j
       ++kr;
     }
     // --- right-hand sides: c on F (in d_), e = t - A_WB x_B on the rows of W (in bw_) ---
@@ -303,7 +323,7 @@ class ActiveSetSolver {
     // --- K K^T = H_FF; v = K^{-1} c; V = K^{-1} A_WF^T (column r of V_ for row r of W) ---
     if (diag_) {
       for (Eigen::Index a = 0; a < f; ++a) {
-        const Scalar ki = dinv_(free_(a));   // 1 / L_ii
+        const Scalar ki = dinv_(free_(a));  // 1 / L_ii
         v_(a) = d_(a) * ki;
       }
       for (Eigen::Index r = 0; r < kr; ++r) {
@@ -440,9 +460,9 @@ class ActiveSetSolver {
       res.x(i) = x_(i);
       obj += (Scalar(0.5) * dx_(i) + p.g(i)) * x_(i);
       res.y_bounds(i) = st == 0 ? Scalar(0) : -w_(i);
-      res.active_bounds(i) = st == 0 ? ActiveSide::inactive
+      res.active_bounds(i) = st == 0   ? ActiveSide::inactive
                              : st == 2 ? ActiveSide::equality
-                             : (st == 1 ? ActiveSide::lower : ActiveSide::upper);
+                                       : (st == 1 ? ActiveSide::lower : ActiveSide::upper);
     }
     for (Eigen::Index j = 0; j < m; ++j) {
       res.y_rows(j) = Scalar(0);
@@ -584,8 +604,7 @@ class ActiveSetSolver {
       if (!(s > min_pivot)) return false;
       const Scalar ljj = sqrt(s);
       L_(j, j) = ljj;
-      for (Eigen::Index i = j + 1; i < n; ++i)
-        L_(i, j) = (H(i, j) - L_.row(i).head(j).dot(L_.row(j).head(j))) / ljj;
+      for (Eigen::Index i = j + 1; i < n; ++i) L_(i, j) = (H(i, j) - L_.row(i).head(j).dot(L_.row(j).head(j))) / ljj;
     }
     return true;
   }
@@ -601,7 +620,7 @@ class ActiveSetSolver {
     }
     for (Eigen::Index i = 0; i < from; ++i) out(i) = Scalar(0);
     for (Eigen::Index i = from; i < n; ++i)
-      out(i) = (in(i) - L_.row(i).segment(from, i - from).dot(out.segment(from, i - from))) / L_(i, i);
+      out(i) = (in(i)-L_.row(i).segment(from, i - from).dot(out.segment(from, i - from))) / L_(i, i);
   }
   /// out = L^{-T} w; destroys w.
   template <class Out>
@@ -644,7 +663,8 @@ class ActiveSetSolver {
       }
     } else {
       const auto a = p.A.row(c - n);
-      if (sgn > 0) lsolve(a, v_);
+      if (sgn > 0)
+        lsolve(a, v_);
       else {
         w_.head(n) = -a.transpose();
         lsolve(w_, v_);
@@ -682,14 +702,23 @@ class ActiveSetSolver {
   static void givens(Scalar a, Scalar b, Scalar& c, Scalar& s, Scalar& h) {
     using std::abs;
     using std::sqrt;
-    if (b == Scalar(0)) { c = Scalar(1); s = Scalar(0); h = a; return; }
+    if (b == Scalar(0)) {
+      c = Scalar(1);
+      s = Scalar(0);
+      h = a;
+      return;
+    }
     const Scalar aa = abs(a), ab = abs(b);
     if (aa > ab) {
       const Scalar t = b / a, q = sqrt(Scalar(1) + t * t);
-      h = a * q; c = Scalar(1) / q; s = t * c;
+      h = a * q;
+      c = Scalar(1) / q;
+      s = t * c;
     } else {
       const Scalar t = a / b, q = sqrt(Scalar(1) + t * t);
-      h = b * q; s = Scalar(1) / q; c = t * s;
+      h = b * q;
+      s = Scalar(1) / q;
+      c = t * s;
     }
   }
 
@@ -700,7 +729,10 @@ class ActiveSetSolver {
     // a single nonzero in d_2 (a bound while Q_2 holds unit vectors): a column swap is enough
     Eigen::Index nz = 0, last = -1;
     for (Eigen::Index i = k; i < n && nz < 2; ++i)
-      if (d_(i) != Scalar(0)) { ++nz; last = i; }
+      if (d_(i) != Scalar(0)) {
+        ++nz;
+        last = i;
+      }
     if (nz == 1 && last > k) {
       Q_.col(k).head(n).swap(Q_.col(last).head(n));
       std::swap(d_(k), d_(last));
@@ -779,7 +811,10 @@ class ActiveSetSolver {
       Eigen::Index jmin = -1;
       Scalar umin = -tol;
       for (Eigen::Index j = 0; j < k_; ++j)
-        if (!act_eq_(j) && u_(j) < umin) { umin = u_(j); jmin = j; }
+        if (!act_eq_(j) && u_(j) < umin) {
+          umin = u_(j);
+          jmin = j;
+        }
       if (jmin < 0) return QpStatus::optimal;
       const Eigen::Index c = act_id_(jmin);
       const int side = act_side_(jmin);
@@ -914,7 +949,7 @@ class ActiveSetSolver {
       if (st != QpStatus::optimal) return st;
     }
     // main loop
-    bool fresh = false;   // x, u recomputed from W since the last step
+    bool fresh = false;  // x, u recomputed from W since the last step
     for (;;) {
       // most violated constraint, scaled by its normal; ties -> smallest index
       Eigen::Index pc = -1;
@@ -924,18 +959,34 @@ class ActiveSetSolver {
         const Scalar xi = x_(i);
         if (p.lb(i) == p.ub(i)) continue;
         const Scalar sl = xi - p.lb(i);
-        if (sl < -feas_tol(p.lb(i)) && -sl > worst) { worst = -sl; pc = i; pside = 1; }
+        if (sl < -feas_tol(p.lb(i)) && -sl > worst) {
+          worst = -sl;
+          pc = i;
+          pside = 1;
+        }
         const Scalar su = p.ub(i) - xi;
-        if (su < -feas_tol(p.ub(i)) && -su > worst) { worst = -su; pc = i; pside = -1; }
+        if (su < -feas_tol(p.ub(i)) && -su > worst) {
+          worst = -su;
+          pc = i;
+          pside = -1;
+        }
       }
       if (m > 0) Ax_.head(m).noalias() = p.A * x_.head(n);
       for (Eigen::Index j = 0; j < m; ++j) {
         if (p.lA(j) == p.uA(j) && row_norm_(j) > Scalar(0)) continue;
         const Scalar nr = row_norm_(j) > Scalar(0) ? row_norm_(j) : Scalar(1);
         const Scalar sl = Ax_(j) - p.lA(j);
-        if (sl < -feas_tol(p.lA(j)) && -sl / nr > worst) { worst = -sl / nr; pc = n + j; pside = 1; }
+        if (sl < -feas_tol(p.lA(j)) && -sl / nr > worst) {
+          worst = -sl / nr;
+          pc = n + j;
+          pside = 1;
+        }
         const Scalar su = p.uA(j) - Ax_(j);
-        if (su < -feas_tol(p.uA(j)) && -su / nr > worst) { worst = -su / nr; pc = n + j; pside = -1; }
+        if (su < -feas_tol(p.uA(j)) && -su / nr > worst) {
+          worst = -su / nr;
+          pc = n + j;
+          pside = -1;
+        }
       }
       if (pc < 0 || is_active(pc)) {
         // done, or a constraint of W drifted off (rounding): recompute x, u from W and rescan
@@ -963,7 +1014,10 @@ class ActiveSetSolver {
         for (Eigen::Index j = 0; j < k_; ++j) {
           if (act_eq_(j) || !(r_(j) > rtol)) continue;
           const Scalar ratio = std::max(Scalar(0), u_(j)) / r_(j);
-          if (ratio < t1 || (ratio == t1 && l >= 0 && act_id_(j) < act_id_(l))) { t1 = ratio; l = j; }
+          if (ratio < t1 || (ratio == t1 && l >= 0 && act_id_(j) < act_id_(l))) {
+            t1 = ratio;
+            l = j;
+          }
         }
         const Scalar s = slack(p, pc, pside);
         const Scalar t2 = dep ? inf : -s / d2;
@@ -1030,8 +1084,8 @@ class ActiveSetSolver {
   Eigen::Index n_ = 0, m_ = 0, k_ = 0;
   Scalar rho_ = Scalar(0);
   bool have_factor_ = false;
-  bool diag_ = false;      // H (and so L) diagonal: triangular solves are O(n)
-  int refinements_ = 0;    // iterative-refinement steps in recompute()
+  bool diag_ = false;    // H (and so L) diagonal: triangular solves are O(n)
+  int refinements_ = 0;  // iterative-refinement steps in recompute()
   Eigen::Index fact_n_ = -1;
   Scalar fact_rho_ = Scalar(0);
   MatL L_;
@@ -1044,7 +1098,7 @@ class ActiveSetSolver {
   Eigen::Matrix<int, N, 1> fix_, free_, fixed_, wrow_;
   MatL Kf_;
   MatNN V_, S_;
-  VecN dinv_;   // 1 / L_ii when H is diagonal
+  VecN dinv_;  // 1 / L_ii when H is diagonal
   VecM Ax_, row_norm_;
 };
 

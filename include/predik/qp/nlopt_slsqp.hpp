@@ -87,7 +87,8 @@ class NloptSlsqpSolver {
     hi_.clear();
     for (Eigen::Index j = 0; j < m; ++j) {
       const double l = double(p.lA(j)), u = double(p.uA(j));
-      if (l == u) eq_.push_back(j);
+      if (l == u)
+        eq_.push_back(j);
       else {
         if (l > -inf) lo_.push_back(j);
         if (u < inf) hi_.push_back(j);
@@ -111,7 +112,7 @@ class NloptSlsqpSolver {
 
     try {
       return run(p, res);
-    } catch (const std::exception&) {   // NLopt refused the problem (e.g. out of memory)
+    } catch (const std::exception&) {  // NLopt refused the problem (e.g. out of memory)
       res.status = QpStatus::numerical_issue;
       return res.status;
     }
@@ -121,7 +122,8 @@ class NloptSlsqpSolver {
   QpStatus run(const Problem& p, Result& res) {
     const Eigen::Index n = p.num_variables();
     nlopt::opt opt(nlopt::LD_SLSQP, unsigned(n));
-    std::vector<double> lb(static_cast<std::size_t>(n)), ub(static_cast<std::size_t>(n)), x(static_cast<std::size_t>(n));
+    std::vector<double> lb(static_cast<std::size_t>(n)), ub(static_cast<std::size_t>(n)),
+        x(static_cast<std::size_t>(n));
     const bool warm = settings_.warm_start && res.x.size() == n && res.x.allFinite();
     for (Eigen::Index i = 0; i < n; ++i) {
       lb[std::size_t(i)] = double(p.lb(i));
@@ -191,15 +193,22 @@ class NloptSlsqpSolver {
     const Eigen::VectorXd ax = A_ * x;
     // feasibility, and the near-active constraints
     double viol = 0;
-    std::vector<Eigen::Index> act;    // column ids: i < n bound i, n + j row j
-    std::vector<int> side;            // -1 lower, +1 upper, 0 equality
+    std::vector<Eigen::Index> act;  // column ids: i < n bound i, n + j row j
+    std::vector<int> side;          // -1 lower, +1 upper, 0 equality
     auto test = [&](double val, double l, double u, Eigen::Index id) {
       const double sl = std::isfinite(l) ? (l - val) / (1.0 + std::abs(l)) : -1.0;
       const double su = std::isfinite(u) ? (val - u) / (1.0 + std::abs(u)) : -1.0;
       viol = std::max({viol, sl, su});
-      if (l == u) { act.push_back(id); side.push_back(0); }
-      else if (sl >= -check_.active) { act.push_back(id); side.push_back(-1); }
-      else if (su >= -check_.active) { act.push_back(id); side.push_back(1); }
+      if (l == u) {
+        act.push_back(id);
+        side.push_back(0);
+      } else if (sl >= -check_.active) {
+        act.push_back(id);
+        side.push_back(-1);
+      } else if (su >= -check_.active) {
+        act.push_back(id);
+        side.push_back(1);
+      }
     };
     for (Eigen::Index i = 0; i < n; ++i) test(x(i), double(p.lb(i)), double(p.ub(i)), i);
     for (Eigen::Index j = 0; j < m; ++j) test(ax(j), lA_(j), uA_(j), n + j);
@@ -210,8 +219,10 @@ class NloptSlsqpSolver {
     const Eigen::VectorXd grad = H_ * x + g_;
     Eigen::MatrixXd Nm(n, Eigen::Index(act.size()));
     for (std::size_t c = 0; c < act.size(); ++c) {
-      if (act[c] < n) Nm.col(Eigen::Index(c)) = Eigen::VectorXd::Unit(n, act[c]);
-      else Nm.col(Eigen::Index(c)) = A_.row(act[c] - n).transpose();
+      if (act[c] < n)
+        Nm.col(Eigen::Index(c)) = Eigen::VectorXd::Unit(n, act[c]);
+      else
+        Nm.col(Eigen::Index(c)) = A_.row(act[c] - n).transpose();
     }
     Eigen::VectorXd y = Eigen::VectorXd::Zero(Eigen::Index(act.size()));
     if (!act.empty()) y = Nm.colPivHouseholderQr().solve(-grad);
@@ -228,8 +239,13 @@ class NloptSlsqpSolver {
     for (std::size_t c = 0; c < act.size(); ++c) {
       const ActiveSide as = side[c] == 0 ? ActiveSide::equality : (side[c] < 0 ? ActiveSide::lower : ActiveSide::upper);
       const Eigen::Index id = act[c];
-      if (id < n) { res.y_bounds(id) = Scalar(y(Eigen::Index(c))); res.active_bounds(id) = as; }
-      else { res.y_rows(id - n) = Scalar(y(Eigen::Index(c))); res.active_rows(id - n) = as; }
+      if (id < n) {
+        res.y_bounds(id) = Scalar(y(Eigen::Index(c)));
+        res.active_bounds(id) = as;
+      } else {
+        res.y_rows(id - n) = Scalar(y(Eigen::Index(c)));
+        res.active_rows(id - n) = as;
+      }
     }
     if (kkt) return QpStatus::optimal;
     if (last_ == nlopt::MAXEVAL_REACHED) return QpStatus::max_iterations;

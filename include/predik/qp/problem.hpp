@@ -24,13 +24,13 @@ struct QpProblem {
   using MatrixNN = Eigen::Matrix<Scalar, N, N>;
   using MatrixMN = Eigen::Matrix<Scalar, M, N, (N == 1 && M != 1) ? Eigen::ColMajor : Eigen::RowMajor>;
 
-  MatrixNN H;   ///< n x n, symmetric positive semi-definite
-  VectorN g;    ///< n
-  VectorN lb;   ///< n, may hold -infinity
-  VectorN ub;   ///< n, may hold +infinity
-  MatrixMN A;   ///< m x n
-  VectorM lA;   ///< m, may hold -infinity
-  VectorM uA;   ///< m, may hold +infinity
+  MatrixNN H;  ///< n x n, symmetric positive semi-definite
+  VectorN g;   ///< n
+  VectorN lb;  ///< n, may hold -infinity
+  VectorN ub;  ///< n, may hold +infinity
+  MatrixMN A;  ///< m x n
+  VectorM lA;  ///< m, may hold -infinity
+  VectorM uA;  ///< m, may hold +infinity
 
   QpProblem() {
     if constexpr (N != Eigen::Dynamic && M != Eigen::Dynamic) resize(N, M);

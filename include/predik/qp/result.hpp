@@ -23,12 +23,18 @@ enum class QpStatus : int {
 
 constexpr std::string_view to_string(QpStatus s) {
   switch (s) {
-    case QpStatus::optimal: return "optimal";
-    case QpStatus::infeasible: return "infeasible";
-    case QpStatus::unbounded_or_nonconvex: return "unbounded_or_nonconvex";
-    case QpStatus::max_iterations: return "max_iterations";
-    case QpStatus::invalid_input: return "invalid_input";
-    case QpStatus::numerical_issue: return "numerical_issue";
+    case QpStatus::optimal:
+      return "optimal";
+    case QpStatus::infeasible:
+      return "infeasible";
+    case QpStatus::unbounded_or_nonconvex:
+      return "unbounded_or_nonconvex";
+    case QpStatus::max_iterations:
+      return "max_iterations";
+    case QpStatus::invalid_input:
+      return "invalid_input";
+    case QpStatus::numerical_issue:
+      return "numerical_issue";
   }
   return "unknown";
 }
@@ -36,15 +42,15 @@ constexpr std::string_view to_string(QpStatus s) {
 /// State of one bound or one row in a working set.
 enum class ActiveSide : std::int8_t {
   inactive = 0,
-  lower = -1,     ///< held at its lower bound
-  upper = 1,      ///< held at its upper bound
-  equality = 2,   ///< lower == upper, always active
+  lower = -1,    ///< held at its lower bound
+  upper = 1,     ///< held at its upper bound
+  equality = 2,  ///< lower == upper, always active
 };
 
 struct QpSettings {
-  double tolerance = 1e-9;       ///< feasibility / optimality tolerance (scaled)
-  int max_iterations = 1000;     ///< working-set changes (active set) or SQP iterations
-  bool warm_start = false;       ///< start from result.working_set (and result.x where used)
+  double tolerance = 1e-9;    ///< feasibility / optimality tolerance (scaled)
+  int max_iterations = 1000;  ///< working-set changes (active set) or SQP iterations
+  bool warm_start = false;    ///< start from result.working_set (and result.x where used)
 };
 
 template <class Scalar_ = double, int N_ = Eigen::Dynamic, int M_ = Eigen::Dynamic>
@@ -54,10 +60,10 @@ struct QpResult {
   static constexpr int M = M_;
 
   QpStatus status = QpStatus::invalid_input;
-  Eigen::Matrix<Scalar, N, 1> x;            ///< solution (n)
-  Eigen::Matrix<Scalar, N, 1> y_bounds;     ///< bound multipliers (n): < 0 at lower, > 0 at upper
-  Eigen::Matrix<Scalar, M, 1> y_rows;       ///< row multipliers (m): same sign convention
-  Scalar objective = Scalar(0);             ///< 1/2 x^T H x + g^T x
+  Eigen::Matrix<Scalar, N, 1> x;         ///< solution (n)
+  Eigen::Matrix<Scalar, N, 1> y_bounds;  ///< bound multipliers (n): < 0 at lower, > 0 at upper
+  Eigen::Matrix<Scalar, M, 1> y_rows;    ///< row multipliers (m): same sign convention
+  Scalar objective = Scalar(0);          ///< 1/2 x^T H x + g^T x
   int iterations = 0;
   Eigen::Matrix<ActiveSide, N, 1> active_bounds;  ///< final working set, bounds
   Eigen::Matrix<ActiveSide, M, 1> active_rows;    ///< final working set, rows

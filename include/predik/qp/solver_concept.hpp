@@ -16,15 +16,14 @@
 namespace predik {
 
 template <class S>
-concept QpSolver = requires(S s, const S cs,
-                            const QpProblem<typename S::Scalar, S::N, S::M>& problem,
+concept QpSolver = requires(S s, const S cs, const QpProblem<typename S::Scalar, S::N, S::M>& problem,
                             QpResult<typename S::Scalar, S::N, S::M>& result) {
   typename S::Scalar;
   { S::N } -> std::convertible_to<int>;
   { S::M } -> std::convertible_to<int>;
   { s.settings() } -> std::same_as<QpSettings&>;
   { cs.settings() } -> std::same_as<const QpSettings&>;
-  { s.reserve(Eigen::Index{}, Eigen::Index{}) };   // size the workspace (no-op for fixed sizes)
+  {s.reserve(Eigen::Index{}, Eigen::Index{})};  // size the workspace (no-op for fixed sizes)
   { s.solve(problem, result) } -> std::same_as<QpStatus>;
 };
 

@@ -42,9 +42,12 @@ enum class RetargetTasks { position, pose };
 
 inline const char* to_string(RetargetMethod m) {
   switch (m) {
-    case RetargetMethod::standard: return "standard";
-    case RetargetMethod::newmark: return "newmark";
-    case RetargetMethod::bspline: return "bspline";
+    case RetargetMethod::standard:
+      return "standard";
+    case RetargetMethod::newmark:
+      return "newmark";
+    case RetargetMethod::bspline:
+      return "bspline";
   }
   return "?";
 }
@@ -65,38 +68,38 @@ inline RetargetTasks parse_retarget_tasks(const std::string& s) {
 struct RetargetOptions {
   RetargetMethod method = RetargetMethod::newmark;
   RetargetTasks tasks = RetargetTasks::pose;
-  double dt = 0.005;                 ///< IK time step (s); the targets are resampled to it
-  double gain = 10.0;                ///< K of the error dynamics (1/s)
-  double slack_weight = 1000.0;      ///< lambda of the position rows
+  double dt = 0.005;             ///< IK time step (s); the targets are resampled to it
+  double gain = 10.0;            ///< K of the error dynamics (1/s)
+  double slack_weight = 1000.0;  ///< lambda of the position rows
   /// Orientation rows get lambda L^2 (L in m): an error of 1 rad costs as much
   /// as one of L metres, so wrist and shoulder joints are filtered alike.
   double orientation_length = 0.3;
-  bool eliminate_slack = true;       ///< substitute the slack into the cost (same minimizer, smaller QP)
-  double velocity_weight = 1e-3;     ///< Q_qdot = w I
-  double acceleration_weight = 1e-2; ///< Q_qddot = w I (0 for the standard IK, which has no acceleration term)
-  double posture_weight = 0.0;       ///< Q_q = w I, towards the initial posture
+  bool eliminate_slack = true;             ///< substitute the slack into the cost (same minimizer, smaller QP)
+  double velocity_weight = 1e-3;           ///< Q_qdot = w I
+  double acceleration_weight = 1e-2;       ///< Q_qddot = w I (0 for the standard IK, which has no acceleration term)
+  double posture_weight = 0.0;             ///< Q_q = w I, towards the initial posture
   double beta = 0.5, gamma = 11.0 / 12.0;  ///< Newmark-beta
-  double knot_spacing = 0.02;        ///< B-spline h (N_B = 5 bases, N = 8 predicted steps)
+  double knot_spacing = 0.02;              ///< B-spline h (N_B = 5 bases, N = 8 predicted steps)
   /// Acceleration limit for every joint (rad/s^2) when the model has none; inf: none.
   double acceleration_limit = std::numeric_limits<double>::infinity();
-  double pre_roll = 3.0;             ///< s
-  bool progress = false;             ///< percentage on stderr
+  double pre_roll = 3.0;  ///< s
+  bool progress = false;  ///< percentage on stderr
 };
 
 /// The joint trajectory of one run: row k is the state at t[k] (row 0: initial state).
 struct RetargetResult {
   RetargetMethod method = RetargetMethod::newmark;
   std::vector<std::string> joint_names;
-  std::vector<std::string> frames;       ///< task frames, in target order
+  std::vector<std::string> frames;  ///< task frames, in target order
   std::vector<double> t;
-  Eigen::MatrixXd q, dq, ddq;            ///< (steps + 1) x nv
-  Eigen::MatrixXd position_error;        ///< (steps + 1) x frames, |p_target - p| (m)
-  Eigen::MatrixXd rotation_error;        ///< (steps + 1) x frames, angle of R_target R^T (rad)
-  std::vector<double> step_seconds;      ///< wall time of each IK step
+  Eigen::MatrixXd q, dq, ddq;        ///< (steps + 1) x nv
+  Eigen::MatrixXd position_error;    ///< (steps + 1) x frames, |p_target - p| (m)
+  Eigen::MatrixXd rotation_error;    ///< (steps + 1) x frames, angle of R_target R^T (rad)
+  std::vector<double> step_seconds;  ///< wall time of each IK step
   int failed_steps = 0;
   std::optional<QpStatus> first_failure;
   Eigen::VectorXd lower, upper, velocity_limit, acceleration_limit;  ///< limits used
-  std::string initial_posture;           ///< how the initial posture was chosen
+  std::string initial_posture;                                       ///< how the initial posture was chosen
 };
 
 namespace detail {
@@ -107,7 +110,7 @@ namespace detail {
 struct ResampledReference {
   const ResampledMotion* motion = nullptr;
   std::size_t frame = 0;
-  bool hold = false;   ///< always the first sample, at rest (pre-roll)
+  bool hold = false;  ///< always the first sample, at rest (pre-roll)
 
   void operator()(const double& t, TaskReference<double>& out) const {
     const auto& m = *motion;
@@ -116,9 +119,12 @@ struct ResampledReference {
     std::size_t k = 0;
     bool at_rest = hold;
     if (!hold) {
-      if (x < -0.5) at_rest = true;
-      else if (x > last + 0.5) k = m.t.size() - 1, at_rest = true;
-      else k = static_cast<std::size_t>(std::clamp(std::round(x), 0.0, last));
+      if (x < -0.5)
+        at_rest = true;
+      else if (x > last + 0.5)
+        k = m.t.size() - 1, at_rest = true;
+      else
+        k = static_cast<std::size_t>(std::clamp(std::round(x), 0.0, last));
     }
     const TargetSample& s = m.samples[k][frame];
     out.pose.R = s.q.toRotationMatrix();
@@ -142,9 +148,9 @@ using RetargetIK = PredictiveIK<KinematicTree<double>, Param, ActiveSetSolver<do
 
 template <class Param>
 RetargetIK<Param> make_retarget_ik(const KinematicTree<double>& model, const ResampledMotion& targets,
-                                   const std::vector<std::size_t>& target_frames, Param param,
-                                   const RetargetOptions& o, bool standard, bool hold,
-                                   const RetargetResult& limits, const Eigen::VectorXd& posture) {
+                                   const std::vector<std::size_t>& target_frames, Param param, const RetargetOptions& o,
+                                   bool standard, bool hold, const RetargetResult& limits,
+                                   const Eigen::VectorXd& posture) {
   std::vector<Task<double>> tasks;
   for (std::size_t f = 0; f < target_frames.size(); ++f) {
     const ResampledReference ref{&targets, target_frames[f], hold};
@@ -189,8 +195,8 @@ inline void record_state(const KinematicTree<double>& model, KinematicTreeData<d
 /// Runs the main loop of one method from `q0` (at rest) over all samples.
 template <class Param>
 void run_method(const KinematicTree<double>& model, const ResampledMotion& targets,
-                const std::vector<std::size_t>& target_frames, const std::vector<std::size_t>& link_frames,
-                Param param, const RetargetOptions& o, const Eigen::VectorXd& q0, RetargetResult& r) {
+                const std::vector<std::size_t>& target_frames, const std::vector<std::size_t>& link_frames, Param param,
+                const RetargetOptions& o, const Eigen::VectorXd& q0, RetargetResult& r) {
   const bool standard = o.method == RetargetMethod::standard;
   auto ik = make_retarget_ik(model, targets, target_frames, std::move(param), o, standard, false, r, q0);
   const Eigen::Index n = model.nv();
@@ -234,8 +240,8 @@ inline RetargetResult retarget(const KinematicTree<double>& model, const Resampl
                                const RetargetOptions& o) {
   if (targets.t.size() < 2) throw std::invalid_argument("retarget: fewer than 2 target samples");
   if (std::abs(targets.dt - o.dt) > 1e-12 * o.dt)
-    throw std::invalid_argument("retarget: targets resampled at " + std::to_string(targets.dt) +
-                                " s, the IK steps " + std::to_string(o.dt) + " s");
+    throw std::invalid_argument("retarget: targets resampled at " + std::to_string(targets.dt) + " s, the IK steps " +
+                                std::to_string(o.dt) + " s");
   RetargetResult r;
   r.method = o.method;
   r.joint_names = model.joint_names();
@@ -265,8 +271,8 @@ inline RetargetResult retarget(const KinematicTree<double>& model, const Resampl
     if (std::isfinite(r.lower[i]) && std::isfinite(r.upper[i])) q0[i] = 0.5 * (r.lower[i] + r.upper[i]);
     q0[i] = std::clamp(q0[i], r.lower[i], r.upper[i]);
   }
-  r.initial_posture = "middle of the joint position limits (0 where unlimited), then a " +
-                      std::to_string(o.pre_roll) + " s pre-roll of the standard IK onto the first target";
+  r.initial_posture = "middle of the joint position limits (0 where unlimited), then a " + std::to_string(o.pre_roll) +
+                      " s pre-roll of the standard IK onto the first target";
 
   const Eigen::VectorXd zero = Eigen::VectorXd::Zero(n);
   if (o.pre_roll > 0) {
@@ -307,17 +313,17 @@ inline RetargetResult retarget(const KinematicTree<double>& model, const Resampl
 struct RetargetMetrics {
   struct Frame {
     std::string name;
-    double position_rms = 0, position_max = 0;   ///< m
-    double rotation_rms = 0, rotation_max = 0;   ///< rad
+    double position_rms = 0, position_max = 0;  ///< m
+    double rotation_rms = 0, rotation_max = 0;  ///< rad
   };
   std::vector<Frame> frames;
   /// Joint acceleration and jerk by finite differences of the joint velocities
   /// (the same yardstick for every method): a_k = (dq_k - dq_{k-1}) / dt.
-  double acceleration_rms = 0, acceleration_peak = 0;   ///< rad/s^2
-  double jerk_rms = 0, jerk_peak = 0;                   ///< rad/s^3
-  double velocity_peak = 0;                             ///< rad/s
-  std::size_t acceleration_peak_joint = 0;              ///< where acceleration_peak occurs
-  double acceleration_peak_time = 0;                    ///< s
+  double acceleration_rms = 0, acceleration_peak = 0;  ///< rad/s^2
+  double jerk_rms = 0, jerk_peak = 0;                  ///< rad/s^3
+  double velocity_peak = 0;                            ///< rad/s
+  std::size_t acceleration_peak_joint = 0;             ///< where acceleration_peak occurs
+  double acceleration_peak_time = 0;                   ///< s
   /// Samples (joint x instant) outside a position / velocity / acceleration
   /// limit by more than 1e-9 (relative); acceleration: the method's own qddot.
   int position_violations = 0, velocity_violations = 0, acceleration_violations = 0;

@@ -45,8 +45,10 @@ inline std::ofstream open_for_writing(const std::string& path) {
 inline std::string gnuplot_quote(const std::string& s) {
   std::string out = "'";
   for (char c : s) {
-    if (c == '\'') out += "''";
-    else out += c;
+    if (c == '\'')
+      out += "''";
+    else
+      out += c;
   }
   return out + "'";
 }
@@ -57,8 +59,7 @@ inline std::string gnuplot_quote(const std::string& s) {
 /// Returns the script's path. Throws if a file cannot be written or a
 /// snapshot does not match the model.
 inline std::string write_stick_figure_plot(const std::string& dir, const std::string& stem,
-                                           const StickFigureModel& model,
-                                           const std::vector<StickSnapshot>& snapshots,
+                                           const StickFigureModel& model, const std::vector<StickSnapshot>& snapshots,
                                            const std::string& title, double spacing = 0.0) {
   if (snapshots.empty()) throw std::invalid_argument("write_stick_figure_plot: no snapshots");
   // Extent of the figures, to space them and to fix equal axis scales.
@@ -123,8 +124,8 @@ inline std::string write_stick_figure_plot(const std::string& dir, const std::st
   for (std::size_t i = 0; i < n; ++i) {
     const double off = front_step * static_cast<double>(i) - 0.0;
     gp << (i ? ", \\\n     " : "") << "data index " << 2 * i << " using ($2+" << off
-       << "):3 with linespoints lw 2 pt 7 ps 0.5 lc rgb '#1f4e9a', \\\n     data index " << 2 * i + 1
-       << " using ($2+" << off << "):3 with points pt 2 ps 1.5 lw 2 lc rgb '#d62728'";
+       << "):3 with linespoints lw 2 pt 7 ps 0.5 lc rgb '#1f4e9a', \\\n     data index " << 2 * i + 1 << " using ($2+"
+       << off << "):3 with points pt 2 ps 1.5 lw 2 lc rgb '#d62728'";
   }
   gp << "\n";
   for (std::size_t i = 0; i < n; ++i) gp << "unset label " << i + 1 << "\n";
@@ -135,8 +136,8 @@ inline std::string write_stick_figure_plot(const std::string& dir, const std::st
   for (std::size_t i = 0; i < n; ++i) {
     const double off = side_step * static_cast<double>(i);
     gp << (i ? ", \\\n     " : "") << "data index " << 2 * i << " using ($1+" << off
-       << "):3 with linespoints lw 2 pt 7 ps 0.5 lc rgb '#1f4e9a', \\\n     data index " << 2 * i + 1
-       << " using ($1+" << off << "):3 with points pt 2 ps 1.5 lw 2 lc rgb '#d62728'";
+       << "):3 with linespoints lw 2 pt 7 ps 0.5 lc rgb '#1f4e9a', \\\n     data index " << 2 * i + 1 << " using ($1+"
+       << off << "):3 with points pt 2 ps 1.5 lw 2 lc rgb '#d62728'";
   }
   gp << "\nunset multiplot\n";
   if (!gp) throw std::runtime_error("error while writing '" + script + "'");
@@ -166,8 +167,8 @@ inline std::string write_velocity_plot(const std::string& dir, const std::string
   if (velocity_range > 0) gp << "set yrange [" << -velocity_range << ":" << velocity_range << "]\n";
   for (const VelocityPanel& p : panels) {
     gp << "set title " << detail::gnuplot_quote(p.title) << "\n"
-       << "plot for [j=0:" << (joint_count == 0 ? 0 : joint_count - 1) << "] "
-       << detail::gnuplot_quote(p.csv) << " skip 1 using 1:(column(3+3*j)) with lines lw 1\n";
+       << "plot for [j=0:" << (joint_count == 0 ? 0 : joint_count - 1) << "] " << detail::gnuplot_quote(p.csv)
+       << " skip 1 using 1:(column(3+3*j)) with lines lw 1\n";
   }
   gp << "unset multiplot\n";
   if (!gp) throw std::runtime_error("error while writing '" + script + "'");

@@ -29,10 +29,10 @@ namespace predik {
 
 /// Interpolated reference of one frame at one instant (base frame).
 struct TargetSample {
-  Eigen::Vector3d p = Eigen::Vector3d::Zero();      ///< position (m)
-  Eigen::Vector3d v = Eigen::Vector3d::Zero();      ///< linear velocity (m/s)
+  Eigen::Vector3d p = Eigen::Vector3d::Zero();            ///< position (m)
+  Eigen::Vector3d v = Eigen::Vector3d::Zero();            ///< linear velocity (m/s)
   Eigen::Quaterniond q = Eigen::Quaterniond::Identity();  ///< base_R_frame
-  Eigen::Vector3d omega = Eigen::Vector3d::Zero();  ///< angular velocity, world (rad/s)
+  Eigen::Vector3d omega = Eigen::Vector3d::Zero();        ///< angular velocity, world (rad/s)
 };
 
 /// A target motion on a uniform grid t_k = t_0 + k dt, k = 0..K-1, with
@@ -53,7 +53,7 @@ inline Eigen::Vector3d quaternion_log(Eigen::Quaterniond q) {
   if (q.w() < 0) q.coeffs() = -q.coeffs();
   const Eigen::Vector3d u = q.vec();
   const double n = u.norm();
-  if (n < 1e-12) return 2.0 * u / q.w();   // first order; q.w() ~ 1 here
+  if (n < 1e-12) return 2.0 * u / q.w();  // first order; q.w() ~ 1 here
   return (2.0 * std::atan2(n, q.w()) / n) * u;
 }
 
@@ -64,8 +64,7 @@ inline Eigen::Quaterniond quaternion_exp(const Eigen::Vector3d& phi) {
 }
 
 /// Interpolates frame f on segment i (t_i <= t <= t_{i+1}).
-inline TargetSample interpolate_segment(const TargetMotion& m, std::size_t i, std::size_t f,
-                                        double t) {
+inline TargetSample interpolate_segment(const TargetMotion& m, std::size_t i, std::size_t f, double t) {
   const double t0 = m.t[i], t1 = m.t[i + 1];
   const double span = t1 - t0;
   const double s = (t - t0) / span;

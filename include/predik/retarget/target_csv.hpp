@@ -103,24 +103,23 @@ inline std::string column_label(std::size_t column, const std::string& name) {
 }
 
 /// Parses a whole field as a finite double, or throws naming line and column.
-inline double parse_field(std::string_view field, const std::string& source, std::size_t line,
-                          std::size_t column, const std::string& name) {
-  if (field.empty())
-    throw TargetCsvError(where(source, line) + column_label(column, name) + ": empty field");
+inline double parse_field(std::string_view field, const std::string& source, std::size_t line, std::size_t column,
+                          const std::string& name) {
+  if (field.empty()) throw TargetCsvError(where(source, line) + column_label(column, name) + ": empty field");
   double value = 0.0;
   const char* first = field.data();
   const char* last = field.data() + field.size();
   if (*first == '+') ++first;  // from_chars does not take a leading '+'
   const auto [ptr, ec] = std::from_chars(first, last, value);
   if (ec == std::errc::result_out_of_range)
-    throw TargetCsvError(where(source, line) + column_label(column, name) + ": value '" +
-                         std::string(field) + "' is out of range");
+    throw TargetCsvError(where(source, line) + column_label(column, name) + ": value '" + std::string(field) +
+                         "' is out of range");
   if (ec != std::errc() || ptr != last)
-    throw TargetCsvError(where(source, line) + column_label(column, name) + ": cannot parse '" +
-                         std::string(field) + "' as a number");
+    throw TargetCsvError(where(source, line) + column_label(column, name) + ": cannot parse '" + std::string(field) +
+                         "' as a number");
   if (!std::isfinite(value))
-    throw TargetCsvError(where(source, line) + column_label(column, name) + ": value '" +
-                         std::string(field) + "' is not finite");
+    throw TargetCsvError(where(source, line) + column_label(column, name) + ": value '" + std::string(field) +
+                         "' is not finite");
   return value;
 }
 
@@ -129,8 +128,7 @@ inline double parse_field(std::string_view field, const std::string& source, std
 /// Reads a target motion from a stream; `source` names it in messages.
 /// Non-unit quaternions are normalized; beyond `options.unit_tolerance` a
 /// warning naming line and frame goes to `warnings` (if not null).
-inline TargetMotion parse_target_csv(std::istream& in, const std::string& source,
-                                     std::ostream* warnings = &std::cerr,
+inline TargetMotion parse_target_csv(std::istream& in, const std::string& source, std::ostream* warnings = &std::cerr,
                                      const TargetCsvOptions& options = {}) {
   TargetMotion motion;
   std::string line;
@@ -150,32 +148,29 @@ inline TargetMotion parse_target_csv(std::istream& in, const std::string& source
   if (!have_header) throw TargetCsvError(source + ": no header line (expected 't,FRAME.px,...')");
   const std::size_t header_line = line_no;
   if (columns[0] != "t")
-    throw TargetCsvError(detail::where(source, header_line) + "header column 1 is '" + columns[0] +
-                         "', expected 't'");
+    throw TargetCsvError(detail::where(source, header_line) + "header column 1 is '" + columns[0] + "', expected 't'");
   if (columns.size() < 8 || (columns.size() - 1) % 7 != 0)
-    throw TargetCsvError(detail::where(source, header_line) + "header has " +
-                         std::to_string(columns.size()) +
+    throw TargetCsvError(detail::where(source, header_line) + "header has " + std::to_string(columns.size()) +
                          " columns; expected 't' then 7 per frame (F.px,F.py,F.pz,F.qw,F.qx,F.qy,F.qz)");
   const std::size_t frame_count = (columns.size() - 1) / 7;
   for (std::size_t f = 0; f < frame_count; ++f) {
     const std::string& first = columns[1 + 7 * f];
     const std::size_t dot = first.rfind('.');
     if (dot == std::string::npos || dot == 0 || first.substr(dot + 1) != "px")
-      throw TargetCsvError(detail::where(source, header_line) + "header column " +
-                           std::to_string(2 + 7 * f) + " is '" + first + "', expected 'FRAME.px'");
+      throw TargetCsvError(detail::where(source, header_line) + "header column " + std::to_string(2 + 7 * f) + " is '" +
+                           first + "', expected 'FRAME.px'");
     const std::string name = first.substr(0, dot);
     for (int i = 0; i < 7; ++i) {
       const std::string expected = name + "." + detail::pose_suffix(i);
       const std::string& got = columns[1 + 7 * f + static_cast<std::size_t>(i)];
       if (got != expected)
         throw TargetCsvError(detail::where(source, header_line) + "header column " +
-                             std::to_string(2 + 7 * f + static_cast<std::size_t>(i)) + " is '" +
-                             got + "', expected '" + expected + "'");
+                             std::to_string(2 + 7 * f + static_cast<std::size_t>(i)) + " is '" + got + "', expected '" +
+                             expected + "'");
     }
     for (const std::string& other : motion.frames)
       if (other == name)
-        throw TargetCsvError(detail::where(source, header_line) + "frame '" + name +
-                             "' appears twice in the header");
+        throw TargetCsvError(detail::where(source, header_line) + "frame '" + name + "' appears twice in the header");
     motion.frames.push_back(name);
   }
 
@@ -186,18 +181,16 @@ inline TargetMotion parse_target_csv(std::istream& in, const std::string& source
     if (s.empty() || s.front() == '#') continue;
     const std::vector<std::string_view> fields = detail::split_commas(s);
     if (fields.size() != columns.size())
-      throw TargetCsvError(detail::where(source, line_no) + "expected " +
-                           std::to_string(columns.size()) + " fields (as the header), found " +
-                           std::to_string(fields.size()));
+      throw TargetCsvError(detail::where(source, line_no) + "expected " + std::to_string(columns.size()) +
+                           " fields (as the header), found " + std::to_string(fields.size()));
     std::vector<double> values(fields.size());
     for (std::size_t c = 0; c < fields.size(); ++c)
       values[c] = detail::parse_field(fields[c], source, line_no, c, columns[c]);
     if (!motion.t.empty() && !(values[0] > motion.t.back())) {
       std::ostringstream msg;
       msg.precision(17);
-      msg << detail::where(source, line_no) << "time " << values[0]
-          << " is not greater than the previous time " << motion.t.back() << " (line "
-          << previous_line << "); times must increase strictly";
+      msg << detail::where(source, line_no) << "time " << values[0] << " is not greater than the previous time "
+          << motion.t.back() << " (line " << previous_line << "); times must increase strictly";
       throw TargetCsvError(msg.str());
     }
     std::vector<FramePose> poses(frame_count);
@@ -208,15 +201,13 @@ inline TargetMotion parse_target_csv(std::istream& in, const std::string& source
       const double norm = q.norm();
       if (!(norm > options.zero_norm)) {
         std::ostringstream msg;
-        msg << detail::where(source, line_no) << "frame '" << motion.frames[f]
-            << "': quaternion norm " << norm << " is near zero (columns "
-            << 5 + 7 * f << "-" << 8 + 7 * f << ")";
+        msg << detail::where(source, line_no) << "frame '" << motion.frames[f] << "': quaternion norm " << norm
+            << " is near zero (columns " << 5 + 7 * f << "-" << 8 + 7 * f << ")";
         throw TargetCsvError(msg.str());
       }
       if (std::abs(norm - 1.0) > options.unit_tolerance && warnings != nullptr)
-        *warnings << "predik: warning: " << detail::where(source, line_no) << "frame '"
-                  << motion.frames[f] << "': quaternion norm " << norm
-                  << " is not 1; normalized\n";
+        *warnings << "predik: warning: " << detail::where(source, line_no) << "frame '" << motion.frames[f]
+                  << "': quaternion norm " << norm << " is not 1; normalized\n";
       q.coeffs() /= norm;
       poses[f].q = q;
     }
@@ -225,8 +216,7 @@ inline TargetMotion parse_target_csv(std::istream& in, const std::string& source
     previous_line = line_no;
   }
   if (motion.t.size() < 2)
-    throw TargetCsvError(source + ": " + std::to_string(motion.t.size()) +
-                         " sample(s); at least 2 are needed");
+    throw TargetCsvError(source + ": " + std::to_string(motion.t.size()) + " sample(s); at least 2 are needed");
   return motion;
 }
 
@@ -249,8 +239,8 @@ inline void write_target_csv(std::ostream& out, const TargetMotion& motion) {
   for (std::size_t k = 0; k < motion.t.size(); ++k) {
     out << motion.t[k];
     for (const FramePose& pose : motion.poses[k]) {
-      out << ',' << pose.p.x() << ',' << pose.p.y() << ',' << pose.p.z() << ',' << pose.q.w()
-          << ',' << pose.q.x() << ',' << pose.q.y() << ',' << pose.q.z();
+      out << ',' << pose.p.x() << ',' << pose.p.y() << ',' << pose.p.z() << ',' << pose.q.w() << ',' << pose.q.x()
+          << ',' << pose.q.y() << ',' << pose.q.z();
     }
     out << '\n';
   }

@@ -67,7 +67,8 @@ inline double valve_angle(const ValveDemoOptions& o, double t) {
     return x * x * x * (10.0 - 15.0 * x + 6.0 * x * x);
   };
   const double ramp = o.ramp > 0 ? std::min(smoothstep(t / o.ramp), smoothstep((o.duration - t) / o.ramp)) : 1.0;
-  return o.amplitude_deg * std::numbers::pi / 180.0 * ramp * std::sin(2.0 * std::numbers::pi * o.cycles * t / o.duration);
+  return o.amplitude_deg * std::numbers::pi / 180.0 * ramp *
+         std::sin(2.0 * std::numbers::pi * o.cycles * t / o.duration);
 }
 
 /// Noise-free pose of the left (side = +1) or right (side = -1) hand at t.
@@ -76,8 +77,7 @@ inline FramePose valve_hand_pose(const ValveDemoOptions& o, int side, double t) 
   const double a = (side > 0 ? 0.0 : std::numbers::pi) + theta;
   FramePose pose;
   pose.p = o.center + o.radius * Eigen::Vector3d(0.0, std::cos(a), std::sin(a));
-  pose.q = Eigen::Quaterniond(Eigen::AngleAxisd(theta, Eigen::Vector3d::UnitX()).toRotationMatrix() *
-                              o.grip_rotation);
+  pose.q = Eigen::Quaterniond(Eigen::AngleAxisd(theta, Eigen::Vector3d::UnitX()).toRotationMatrix() * o.grip_rotation);
   pose.q.normalize();
   return pose;
 }

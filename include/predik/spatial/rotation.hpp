@@ -21,7 +21,7 @@ Matrix3<typename Derived::Scalar> exp_so3(const Eigen::MatrixBase<Derived>& w) {
   using std::sin;
   using std::sqrt;
   const S t2 = w.squaredNorm();
-  S a, b;   // R = I + a [w] + b [w]^2
+  S a, b;  // R = I + a [w] + b [w]^2
   if (detail::scalar_value(t2) < 1e-8) {
     a = S(1) - t2 / S(6);
     b = S(0.5) - t2 / S(24);
@@ -51,9 +51,9 @@ Vector3<typename Derived::Scalar> log_so3(const Eigen::MatrixBase<Derived>& R) {
   using S = typename Derived::Scalar;
   using std::atan2;
   using std::sqrt;
-  const Vector3<S> v = unskew(R);                    // sin(theta) * n
-  const S s2 = v.squaredNorm();                      // sin^2(theta)
-  const S c = (R(0, 0) + R(1, 1) + R(2, 2) - S(1)) / S(2);   // cos(theta)
+  const Vector3<S> v = unskew(R);                           // sin(theta) * n
+  const S s2 = v.squaredNorm();                             // sin^2(theta)
+  const S c = (R(0, 0) + R(1, 1) + R(2, 2) - S(1)) / S(2);  // cos(theta)
   const double cv = detail::scalar_value(c);
   if (cv >= 0.0) {
     if (detail::scalar_value(s2) < 1e-10) {

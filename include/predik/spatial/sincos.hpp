@@ -36,8 +36,8 @@ namespace predik::detail {
 /// ps = sin r, pc = cos r, and k mod 4 in the low bits of `bits`.
 PREDIK_ALWAYS_INLINE void sincos_parts(double x, double& ps, double& pc, std::uint64_t& bits) noexcept {
   constexpr double two_over_pi = 0.63661977236758134308;
-  constexpr double P1 = 6746518852.0 / 4294967296.0;              // 0x1921fb544 / 2^32
-  constexpr double P2 = 4484108710.0 / 73786976294838206464.0;    // / 2^66
+  constexpr double P1 = 6746518852.0 / 4294967296.0;            // 0x1921fb544 / 2^32
+  constexpr double P2 = 4484108710.0 / 73786976294838206464.0;  // / 2^66
   constexpr double P3 = 2.0222662487959507324e-21;
   // round to nearest integer without a libm call: adding 1.5 * 2^52 leaves
   // the integer part in the low bits of the mantissa (|x 2/pi| < 2^51)
@@ -48,13 +48,11 @@ PREDIK_ALWAYS_INLINE void sincos_parts(double x, double& ps, double& pc, std::ui
   const double r = ((x - k * P1) - k * P2) - k * P3;
   const double z = r * r;
   // 1/(2n+1)! and 1/(2n)! with alternating signs
-  constexpr double s3 = -1.0 / 6.0, s5 = 1.0 / 120.0, s7 = -1.0 / 5040.0, s9 = 1.0 / 362880.0,
-                   s11 = -1.0 / 39916800.0, s13 = 1.0 / 6227020800.0, s15 = -1.0 / 1307674368000.0,
-                   s17 = 1.0 / 355687428096000.0;
+  constexpr double s3 = -1.0 / 6.0, s5 = 1.0 / 120.0, s7 = -1.0 / 5040.0, s9 = 1.0 / 362880.0, s11 = -1.0 / 39916800.0,
+                   s13 = 1.0 / 6227020800.0, s15 = -1.0 / 1307674368000.0, s17 = 1.0 / 355687428096000.0;
   constexpr double c2 = -0.5, c4 = 1.0 / 24.0, c6 = -1.0 / 720.0, c8 = 1.0 / 40320.0, c10 = -1.0 / 3628800.0,
                    c12 = 1.0 / 479001600.0, c14 = -1.0 / 87178291200.0, c16 = 1.0 / 20922789888000.0;
-  ps =
-      r + r * z * (s3 + z * (s5 + z * (s7 + z * (s9 + z * (s11 + z * (s13 + z * (s15 + z * s17)))))));
+  ps = r + r * z * (s3 + z * (s5 + z * (s7 + z * (s9 + z * (s11 + z * (s13 + z * (s15 + z * s17)))))));
   pc = 1.0 + z * (c2 + z * (c4 + z * (c6 + z * (c8 + z * (c10 + z * (c12 + z * (c14 + z * c16)))))));
 }
 
@@ -66,7 +64,7 @@ PREDIK_ALWAYS_INLINE void sincos_core(double x, double& s, double& c) noexcept {
   double ps, pc;
   std::uint64_t bits;
   sincos_parts(x, ps, pc, bits);
-  const std::uint64_t swap = std::uint64_t(0) - (bits & 1u);   // all ones in quadrants 1 and 3
+  const std::uint64_t swap = std::uint64_t(0) - (bits & 1u);  // all ones in quadrants 1 and 3
   const std::uint64_t sb = std::bit_cast<std::uint64_t>(ps), cb = std::bit_cast<std::uint64_t>(pc);
   const std::uint64_t ss = (cb & swap) | (sb & ~swap);
   const std::uint64_t cc = (sb & swap) | (cb & ~swap);
@@ -76,7 +74,7 @@ PREDIK_ALWAYS_INLINE void sincos_core(double x, double& s, double& c) noexcept {
 
 /// sin(x) and cos(x) for double; see the file comment for the method and its error.
 PREDIK_ALWAYS_INLINE void sincos(double x, double& s, double& c) noexcept {
-  if (!(std::abs(x) <= 1e5)) {   // large, infinite or NaN
+  if (!(std::abs(x) <= 1e5)) {  // large, infinite or NaN
     s = std::sin(x);
     c = std::cos(x);
     return;

@@ -51,14 +51,13 @@ struct CubicBSpline : LinearMap<Scalar_, N, NB - 3> {
   using Scalar = Scalar_;
   static constexpr int num_bases = NB;
 
-  Scalar h;   ///< knot spacing (s)
+  Scalar h;  ///< knot spacing (s)
 
   /// dt: control period (s); h: knot spacing (s). Throws std::invalid_argument when
   /// N dt > (NB - 3) h, i.e. when a predicted instant falls outside the spline.
   CubicBSpline(Scalar dt_, Scalar h_) : h(h_) {
     using std::to_string;
-    if (!(dt_ > Scalar(0)) || !(h_ > Scalar(0)))
-      throw std::invalid_argument("CubicBSpline: dt and h must be positive");
+    if (!(dt_ > Scalar(0)) || !(h_ > Scalar(0))) throw std::invalid_argument("CubicBSpline: dt and h must be positive");
     const Scalar span = Scalar(NB - 3) * h_;
     if (Scalar(N) * dt_ > span * (Scalar(1) + Scalar(1e-12)))
       throw std::invalid_argument("CubicBSpline<" + std::to_string(NB) + ", " + std::to_string(N) +
@@ -79,18 +78,16 @@ struct CubicBSpline : LinearMap<Scalar_, N, NB - 3> {
   static Eigen::Matrix<Scalar, 3, 3> boundary_coefficients(const Scalar& h) {
     Eigen::Matrix<Scalar, 3, 3> bc;
     const Scalar h2 = h * h;
-    bc << Scalar(1), -h, h2 / Scalar(3),
-          Scalar(1), Scalar(0), -h2 / Scalar(6),
-          Scalar(1), h, h2 / Scalar(3);
+    bc << Scalar(1), -h, h2 / Scalar(3), Scalar(1), Scalar(0), -h2 / Scalar(6), Scalar(1), h, h2 / Scalar(3);
     return bc;
   }
 
   /// All NB coefficient vectors (nv x NB, column i = c_{i+1}) from the state and alpha (nv x (NB - 3)).
   template <class Alpha, class V0, class V1, class V2>
   Eigen::Matrix<Scalar, Eigen::Dynamic, NB> coefficients(const Eigen::MatrixBase<Alpha>& alpha,
-                                                          const Eigen::MatrixBase<V0>& q0,
-                                                          const Eigen::MatrixBase<V1>& dq0,
-                                                          const Eigen::MatrixBase<V2>& ddq0) const {
+                                                         const Eigen::MatrixBase<V0>& q0,
+                                                         const Eigen::MatrixBase<V1>& dq0,
+                                                         const Eigen::MatrixBase<V2>& ddq0) const {
     const auto bc = boundary_coefficients(h);
     Eigen::Matrix<Scalar, Eigen::Dynamic, NB> c(q0.size(), NB);
     for (int i = 0; i < 3; ++i) c.col(i) = bc(i, 0) * q0 + bc(i, 1) * dq0 + bc(i, 2) * ddq0;
@@ -104,7 +101,8 @@ struct CubicBSpline : LinearMap<Scalar_, N, NB - 3> {
     Eigen::Matrix<Scalar, Eigen::Dynamic, 1> out = Eigen::Matrix<Scalar, Eigen::Dynamic, 1>::Zero(c.rows());
     Scalar scale(1);
     for (int k = 0; k < Order; ++k) scale /= h;
-    for (int i = 1; i <= NB; ++i) out += scale * cubic_bspline_basis<Order>(t / h - Scalar(i) + Scalar(2)) * c.col(i - 1);
+    for (int i = 1; i <= NB; ++i)
+      out += scale * cubic_bspline_basis<Order>(t / h - Scalar(i) + Scalar(2)) * c.col(i - 1);
     return out;
   }
 

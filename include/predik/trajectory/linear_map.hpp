@@ -27,9 +27,9 @@ namespace predik {
 /// Times, relative to the current instant t_0, at which one constraint of Eq. 11 is evaluated.
 template <class Scalar>
 struct InstantTimes {
-  Scalar reference{0};   ///< rdot_hat(t_0 + reference)
-  Scalar jacobian{0};    ///< J_hat(jacobian) of Eq. 7
-  Scalar error{0};       ///< e_hat(error) = exp(-K error) e(t_0) (Eq. 9, corrected)
+  Scalar reference{0};  ///< rdot_hat(t_0 + reference)
+  Scalar jacobian{0};   ///< J_hat(jacobian) of Eq. 7
+  Scalar error{0};      ///< e_hat(error) = exp(-K error) e(t_0) (Eq. 9, corrected)
 };
 
 /// One derivative order of Eq. 6: x_j = C.row(j) (x) I alpha + E.row(j) (x) I [q0; dq0; ddq0].
@@ -43,15 +43,15 @@ struct DerivativeMap {
 template <class Scalar_, int P_, int B_>
 struct LinearMap {
   using Scalar = Scalar_;
-  static constexpr int num_instants = P_;   ///< P: predicted instants t_0 + tau_j, j = 1..P
-  static constexpr int num_blocks = B_;     ///< B: alpha has B * nv entries
+  static constexpr int num_instants = P_;  ///< P: predicted instants t_0 + tau_j, j = 1..P
+  static constexpr int num_blocks = B_;    ///< B: alpha has B * nv entries
   static_assert(P_ >= 1 && B_ >= 1, "a parameterization needs at least one instant and one block");
 
-  DerivativeMap<Scalar, P_, B_> position;       ///< q_j
-  DerivativeMap<Scalar, P_, B_> velocity;       ///< qdot_j
-  DerivativeMap<Scalar, P_, B_> acceleration;   ///< qddot_j
+  DerivativeMap<Scalar, P_, B_> position;      ///< q_j
+  DerivativeMap<Scalar, P_, B_> velocity;      ///< qdot_j
+  DerivativeMap<Scalar, P_, B_> acceleration;  ///< qddot_j
   std::array<InstantTimes<Scalar>, P_> times{};
-  Scalar dt{0};                                 ///< control period: instant 0 is t_0 + dt
+  Scalar dt{0};  ///< control period: instant 0 is t_0 + dt
 
   /// x_j for one order, with alpha as an nv x B matrix (column i = alpha_i).
   template <class Alpha, class V0, class V1, class V2, class Out>
@@ -92,8 +92,7 @@ auto dense_linear_map(const Map& map, const Eigen::MatrixBase<V0>& q0, const Eig
     D.setZero(P * n, B * n);
     d.setZero(P * n);
     for (int j = 0; j < P; ++j) {
-      for (int i = 0; i < B; ++i)
-        D.block(j * n, i * n, n, n).diagonal().setConstant(m.C(j, i));
+      for (int i = 0; i < B; ++i) D.block(j * n, i * n, n, n).diagonal().setConstant(m.C(j, i));
       d.segment(j * n, n) = m.E(j, 0) * q0 + m.E(j, 1) * dq0 + m.E(j, 2) * ddq0;
     }
   };

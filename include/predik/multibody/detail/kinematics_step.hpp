@@ -171,9 +171,8 @@ PREDIK_ALWAYS_INLINE void rotating_derivatives(const std::array<Vector3<S>, NW>&
 /// `z` receives the world axis and its derivatives (unused for a fixed joint).
 /// `rotation` describes placement.R (classify_rotation), to skip or cheapen a product.
 template <int K, class JointModel, class S>
-inline void joint_step(const JointModel& joint, const Transform<S>& placement,
-                                     const RotationPattern& rotation, const S* qd, const FrameState<S>& parent,
-                                     FrameState<S>& child, AxisDerivatives<S>& z) {
+inline void joint_step(const JointModel& joint, const Transform<S>& placement, const RotationPattern& rotation,
+                       const S* qd, const FrameState<S>& parent, FrameState<S>& child, AxisDerivatives<S>& z) {
   static_assert(K >= 0 && K <= kMaxDerivativeOrder);
   constexpr JointType type = JointModel::type;
   // R_child = (R_parent R_placement) Rot(a, q); for axis-aligned joints the
@@ -192,7 +191,7 @@ inline void joint_step(const JointModel& joint, const Transform<S>& placement,
   r[0] = mul(parent.pose.R, placement.p);
   rotating_derivatives<K>(parent.w, r);
   if constexpr (type != JointType::fixed) {
-    z[0] = joint.world_axis(child.pose.R);   // Rot(a, q) a = a: z = R_child a
+    z[0] = joint.world_axis(child.pose.R);  // Rot(a, q) a = a: z = R_child a
     rotating_derivatives<K>(parent.w, z);
   }
   if constexpr (type == JointType::revolute) {
@@ -239,8 +238,9 @@ PREDIK_ALWAYS_INLINE void offset_step(const Transform<S>& offset, const Rotation
 ///   prismatic J^{(k)} = [0; z^{(k)}].
 /// Accumulate: add factor * column (mimic joints) instead of assigning.
 template <int Order, bool Accumulate, JointType Type, class S, class Jac, std::size_t N>
-PREDIK_ALWAYS_INLINE void jacobian_column(const AxisDerivatives<S>& z, const FrameState<S>& joint, const FrameState<S>& frame,
-                            const S& factor, std::array<Jac, N>& out, Eigen::Index col) {
+PREDIK_ALWAYS_INLINE void jacobian_column(const AxisDerivatives<S>& z, const FrameState<S>& joint,
+                                          const FrameState<S>& frame, const S& factor, std::array<Jac, N>& out,
+                                          Eigen::Index col) {
   static_assert(Order + 1 <= static_cast<int>(N));
   if constexpr (Type == JointType::revolute) {
     std::array<Vector3<S>, Order + 1> r;

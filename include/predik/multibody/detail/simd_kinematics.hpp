@@ -103,7 +103,7 @@ PREDIK_ALWAYS_INLINE v4 leibniz_cross(const v4 (&a)[NA], const v4 (&b)[NB], int 
 template <int K>
 struct Motion {
   v4 c0, c1, c2, p;
-  v4 w[K + 1], dp[K + 1];   // orders 0..K-1 used
+  v4 w[K + 1], dp[K + 1];  // orders 0..K-1 used
   static Motion identity() {
     Motion m;
     m.c0 = v4{1, 0, 0, 0};
