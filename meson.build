@@ -37,8 +37,9 @@ pkg.generate(name: 'predik',
   requires: ['eigen3'],
   subdirs: [])
 
-# Directory of the shared test data (robots, QPs); tests only, never the library.
-shared_dir = meson.project_source_root() / '..' / 'shared'
+# Test data in the repository: real robot models (data/robots) and reference QPs (tests/data/qp).
+robots_dir = meson.project_source_root() / 'data' / 'robots'
+qp_data_dir = meson.project_source_root() / 'tests' / 'data' / 'qp'
 
 if get_option('cli')
   subdir('src')

@@ -174,7 +174,7 @@ BENCHMARK(BM_panda_chain_bspline_eliminated);
 
 #ifdef PREDIK_BENCH_URDF
 const KinematicTree<double>& panda_tree() {
-  static const KinematicTree<double> t = load_urdf_file(std::string(PREDIK_SHARED_DIR) + "/robots/panda.urdf");
+  static const KinematicTree<double> t = load_urdf_file(std::string(PREDIK_SOURCE_DIR) + "/data/robots/panda.urdf");
   return t;
 }
 void BM_panda_urdf_newmark(benchmark::State& s) {

@@ -39,7 +39,7 @@ using Mat = Eigen::MatrixXd;
 using Mat6 = Eigen::Matrix<double, 6, 6>;
 using Mat18 = Eigen::Matrix<double, 18, 18>;
 
-const std::string robots_dir = std::string(PREDIK_SHARED_DIR) + "/robots/";
+const std::string robots_dir = std::string(PREDIK_SOURCE_DIR) + "/data/robots/";
 
 [[noreturn]] void die(const std::string& what) {
   std::fprintf(stderr, "bench_kinematics: %s\n", what.c_str());

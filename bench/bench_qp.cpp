@@ -1,11 +1,12 @@
 // QP benchmarks: ActiveSetSolver against NLopt SLSQP on IK-shaped QPs
 // (joints + slacks, joint box, J qd - s = b; warm and cold) and on the
-// Maros-Meszaros problems of /work/shared/qp. See docs/benchmarks.md.
+// Maros-Meszaros problems of tests/data/qp. See docs/benchmarks.md.
 #include <benchmark/benchmark.h>
 
 #include <algorithm>
 #include <filesystem>
 #include <random>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -140,8 +141,8 @@ void run_file(benchmark::State& state, const predik::QpJsonFile& f) {
 }
 
 void register_maros_meszaros() {
-  const std::string dir = std::string(PREDIK_SHARED_DIR) + "/qp/maros_meszaros";
-  if (!std::filesystem::is_directory(dir)) return;
+  const std::string dir = std::string(PREDIK_SOURCE_DIR) + "/tests/data/qp";
+  if (!std::filesystem::is_directory(dir)) throw std::runtime_error("bench_qp: no directory " + dir);
   std::vector<std::string> files;
   for (const auto& e : std::filesystem::directory_iterator(dir))
     if (e.path().extension() == ".json") files.push_back(e.path().string());

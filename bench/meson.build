@@ -1,6 +1,6 @@
 benchmark_dep = dependency('benchmark')
 kdl_dep = dependency('orocos-kdl', required: get_option('kdl'))
-bench_args = ['-DPREDIK_SHARED_DIR="' + shared_dir + '"']
+bench_args = ['-DPREDIK_SOURCE_DIR="' + meson.project_source_root() + '"']
 # bench executables are added below by each layer
 
 # ---- kinematics: predik vs KDL vs a literal dense-CMTM route (bench/bench_kinematics.cpp)
@@ -19,7 +19,7 @@ executable('bench_qp', 'bench_qp.cpp',
 if urdfdom_dep.found()
   executable('bench_retarget', 'bench_retarget.cpp',
     dependencies: [predik_urdf_dep, benchmark_dep],
-    cpp_args: bench_args + ['-DPREDIK_SOURCE_DIR="' + meson.project_source_root() + '"'])
+    cpp_args: bench_args)
 endif
 
 # ---- ik: one PredictiveIK step per method (planar arm), 800-step planar run, Panda 6-D pose (bench/bench_ik.cpp)

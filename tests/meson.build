@@ -2,7 +2,7 @@ doctest_dep = dependency('doctest')
 ceres_inc = declare_dependency(include_directories: include_directories('/usr/include'))  # ceres/jet.h is header-only
 test_main = static_library('test_main', 'main.cpp', dependencies: doctest_dep)
 test_deps = [predik_dep, doctest_dep]
-test_args = ['-DPREDIK_SHARED_DIR="' + shared_dir + '"', '-DPREDIK_SOURCE_DIR="' + meson.project_source_root() + '"']
+test_args = ['-DPREDIK_SOURCE_DIR="' + meson.project_source_root() + '"']
 
 # One fragment per layer; each defines its own test executables.
 test('umbrella', executable('test_umbrella', 'test_umbrella.cpp', link_with: test_main, dependencies: test_deps, cpp_args: test_args))

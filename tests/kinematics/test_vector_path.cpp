@@ -125,7 +125,7 @@ TEST_CASE("trees: random branched trees with mimic joints, and every shipped rob
   }
   for (const char* file : {"panda.urdf", "ur5_robot.urdf", "kinova.urdf", "jvrc1.urdf"}) {
     CAPTURE(file);
-    const KinematicTree<double> tree = load_urdf_file(std::string(PREDIK_SHARED_DIR) + "/robots/" + file);
+    const KinematicTree<double> tree = load_urdf_file(std::string(PREDIK_SOURCE_DIR) + "/data/robots/" + file);
     compare_paths(tree, {}, rng, 2.0);
     compare_paths(tree, {tree.num_frames() - 1, tree.num_frames() / 2}, rng, 2.0);
   }

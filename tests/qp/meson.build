@@ -19,7 +19,7 @@ endif
 if get_option('cli')
   # `predik qp` on every Maros-Meszaros file, checked against the known optimum
   qp_cli_check = executable('qp_cli_check', 'qp_cli_check.cpp', dependencies: [qp_json_dep], cpp_args: test_args)
-  mm_dir = shared_dir / 'qp' / 'maros_meszaros'
+  mm_dir = qp_data_dir
   mm_names = ['DUAL4', 'DUALC1', 'GENHS28', 'HS118', 'HS21', 'HS35', 'HS35MOD', 'HS51', 'HS52', 'HS53',
               'HS76', 'LOTSCHD', 'TAME', 'ZECEVIC2']
   foreach name : mm_names

@@ -21,7 +21,7 @@ namespace {
 
 std::vector<std::string> maros_meszaros_files() {
   std::vector<std::string> files;
-  for (const auto& e : std::filesystem::directory_iterator(std::string(PREDIK_SHARED_DIR) + "/qp/maros_meszaros"))
+  for (const auto& e : std::filesystem::directory_iterator(std::string(PREDIK_SOURCE_DIR) + "/tests/data/qp"))
     if (e.path().extension() == ".json") files.push_back(e.path().string());
   std::sort(files.begin(), files.end());
   return files;

@@ -17,7 +17,7 @@ endif
 
 # the command line: bad input fails with a message, a tiny clip runs through
 if get_option('cli') and urdfdom_dep.found()
-  hrp4_urdf = meson.project_source_root() / 'data' / 'robots' / 'hrp4_upper.urdf'
+  hrp4_urdf = robots_dir / 'hrp4_upper.urdf'
   test('retarget_cli_bad_field', predik_exe, suite: 'retarget', should_fail: true,
     args: ['retarget', '--urdf', hrp4_urdf, '--targets', files('data/bad_field.csv'), '--out', meson.current_build_dir() / 'cli_bad'])
   test('retarget_cli_unknown_frame', predik_exe, suite: 'retarget', should_fail: true,

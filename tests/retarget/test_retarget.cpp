@@ -16,7 +16,7 @@ using namespace predik;
 namespace {
 
 const std::string hrp4_path = std::string(PREDIK_SOURCE_DIR) + "/data/robots/hrp4_upper.urdf";
-const std::string jvrc1_path = std::string(PREDIK_SHARED_DIR) + "/robots/jvrc1.urdf";
+const std::string jvrc1_path = std::string(PREDIK_SOURCE_DIR) + "/data/robots/jvrc1.urdf";
 
 /// Valve placed for JVRC-1: shoulders at about (0, +-0.24, 0.52) from base_link,
 /// upper arm 0.305 m, forearm 0.239 m (read from jvrc1.urdf).

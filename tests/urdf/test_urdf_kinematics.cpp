@@ -1,4 +1,4 @@
-// Kinematics of the URDF robots in /work/shared/robots: at seeded random
+// Kinematics of the URDF robots in data/robots: at seeded random
 // states, J, J', J'' (and J''') of every end frame match
 //  - ceres::Jet derivatives along the trajectory (first-order Jets applied to
 //    the analytic derivative one order lower), relative error <= 1e-10;
@@ -37,7 +37,7 @@ using JetTree = predik::KinematicTree<Jet>;
 using Mat = Eigen::MatrixXd;
 using Vec = Eigen::VectorXd;
 
-const std::string robots_dir = std::string(PREDIK_SHARED_DIR) + "/robots/";
+const std::string robots_dir = std::string(PREDIK_SOURCE_DIR) + "/data/robots/";
 const char* const robot_files[] = {"panda.urdf", "ur5_robot.urdf", "kinova.urdf", "jvrc1.urdf"};
 
 /// Links without a child joint (the end frames).

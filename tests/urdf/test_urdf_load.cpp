@@ -1,4 +1,4 @@
-// URDF loading: the shared robots load with the right coordinates, names,
+// URDF loading: the robots of data/robots load with the right coordinates, names,
 // limits, mimic couplings and placements (placements checked against an
 // independent reading of the XML through TinyXML2 when available and the URDF
 // rpy formula R = Rz(y) Ry(p) Rx(r)); every bad-URDF case throws UrdfError
@@ -22,7 +22,7 @@
 
 namespace {
 
-const std::string robots_dir = std::string(PREDIK_SHARED_DIR) + "/robots/";
+const std::string robots_dir = std::string(PREDIK_SOURCE_DIR) + "/data/robots/";
 
 std::string read_text(const std::string& path) {
   std::ifstream in(path);

@@ -16,7 +16,7 @@
 TEST_CASE("URDF robots: FK and J..J''' at a frame allocate nothing") {
   for (const char* file : {"panda.urdf", "ur5_robot.urdf", "kinova.urdf", "jvrc1.urdf"}) {
     CAPTURE(file);
-    const auto t = predik::load_urdf_file(std::string(PREDIK_SHARED_DIR) + "/robots/" + file);
+    const auto t = predik::load_urdf_file(std::string(PREDIK_SOURCE_DIR) + "/data/robots/" + file);
     predik::KinematicTree<double>::Data data(t);
     std::array<Eigen::VectorXd, 4> qd;
     for (int k = 0; k < 4; ++k) qd[k] = Eigen::VectorXd::LinSpaced(t.nv(), 0.1 * (k + 1), -0.2 * (k + 1));

@@ -55,7 +55,7 @@ namespace predik {
 
 namespace detail {
 
-/// Writes `p` in the `predik qp` JSON format (see /work/shared/qp/README.md): P, q, A, l, u,
+/// Writes `p` in the `predik qp` JSON format (docs/qp.md, "JSON format"): P, q, A, l, u,
 /// with the variable bounds appended as unit rows of A. Throws std::runtime_error naming the path.
 template <class Scalar, int N, int M>
 void write_qp_json_file(const QpProblem<Scalar, N, M>& p, const std::string& path) {

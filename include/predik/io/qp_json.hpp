@@ -1,6 +1,6 @@
 #pragma once
 /// \file
-/// QP problems as JSON (the format of /work/shared/qp/README.md):
+/// QP problems as JSON (the format of docs/qp.md, "JSON format"):
 ///
 ///   { "P": [[..n..] x n], "q": [n], "r": number, "A": [[..n..] x m],
 ///     "l": [m], "u": [m], "name": "...", "objective": number,
