@@ -170,7 +170,7 @@ void run_main(const Args& a) {
   ensure_dir(a.out);
   std::string md = "# planar4 metrics\n\n";
   md += fmt::format(
-      "Defaults of the issue unless overridden: K = {:g}, lambda = {:g}, Q_qdot = {:g} I, Q_qddot = {:g} I, "
+      "Parameters (defaults unless overridden): K = {:g}, lambda = {:g}, Q_qdot = {:g} I, Q_qddot = {:g} I, "
       "beta = {:g}, gamma = {:g}, N_B = 5, h = {:g} s, N = 8, dt = {:g} s, {} steps.\n\n",
       a.o.K, a.o.lambda, a.o.w_vel, a.o.w_acc, a.o.beta, a.o.gamma, a.o.h, a.o.dt, a.o.steps);
   md += metrics_header();

@@ -1,4 +1,4 @@
-// The 'valve-demo' and 'retarget' subcommands (issue 5, paper Sec. IV-C).
+// The 'valve-demo' and 'retarget' subcommands (humanoid motion retargeting, paper Sec. IV-C).
 #include <charconv>
 #include <cmath>
 #include <cstdio>

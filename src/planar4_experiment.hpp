@@ -1,5 +1,5 @@
 #pragma once
-// The planar experiment of Sec. IV-A/B, exactly as the issue defines it: a
+// The planar experiment of Sec. IV-A/B (set-up in docs/planar4.md): a
 // 4-DoF planar arm (revolute z joints, 1 m links) tracking the x-y position of
 // the tip of link 4 along a quadratic Bezier curve, with |qdot_i| <= 0.5 rad/s,
 // solved by the standard IK (Euler), the explicit baseline [10], Newmark-beta

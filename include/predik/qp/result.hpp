@@ -50,7 +50,7 @@ enum class ActiveSide : std::int8_t {
 struct QpSettings {
   double tolerance = 1e-9;    ///< feasibility / optimality tolerance (scaled)
   int max_iterations = 1000;  ///< working-set changes (active set) or SQP iterations
-  bool warm_start = false;    ///< start from result.working_set (and result.x where used)
+  bool warm_start = false;    ///< start from result.active_bounds / active_rows (and result.x where used)
 };
 
 template <class Scalar_ = double, int N_ = Eigen::Dynamic, int M_ = Eigen::Dynamic>

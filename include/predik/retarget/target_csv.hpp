@@ -2,7 +2,8 @@
 /// \file
 /// Target-motion CSV: measured poses of named frames (e.g. a human's hands,
 /// already expressed in the robot's base frame) at arbitrary, strictly
-/// increasing times; and its resampling to the IK's time step.
+/// increasing times: its reader and writer. The resampling to the IK's time
+/// step is in retarget/resample.hpp (`resample`).
 ///
 /// Format (docs/retargeting.md):
 ///

@@ -1,8 +1,9 @@
 #pragma once
 /// \file
 /// SO(3) helpers templated on Scalar (unqualified math, so ceres::Jet works):
-/// the exponential (axis-angle, Rodrigues) and the logarithm used as `f_alpha`
-/// in the orientation error (Eq. 8, errata "Error dynamics").
+/// the exponential (axis-angle, Rodrigues) and the logarithm. The IK's
+/// orientation error (the `f_alpha` of Eq. 8) does not call `log_so3`: it uses
+/// `rotation_log` of ik/error_dynamics.hpp, through `pose_error`.
 
 #include <cmath>
 

@@ -18,7 +18,7 @@
 ///  - the quadrant k mod 4 swaps and negates the two.
 ///
 /// The absolute error is below 4e-16 for |x| <= 1e5 (tests/kinematics/
-/// test_sincos.cpp checks it against libm on a million seeded angles). Larger
+/// test_fast_paths.cpp checks it against libm on a million seeded angles). Larger
 /// or non-finite angles go to `std::sin` / `std::cos`, so a NaN stays a NaN.
 /// (Unlike libm, sin(-0) gives +0: the sign of a zero is not kept.)
 /// Any other scalar (float, ceres::Jet) uses `sin` and `cos` found by ADL.
