@@ -1,6 +1,6 @@
 #pragma once
 /// \file
-/// Everything in predik's core (Eigen + Boost.Hana only). The optional parts
+/// Everything in predik's core (needs only Eigen). The optional parts
 /// that need a library are included on their own:
 ///   predik/multibody/urdf.hpp   URDF loading (urdfdom; meson dependency 'predik-urdf')
 ///   predik/qp/nlopt_slsqp.hpp   NLopt SLSQP backend (meson dependency 'predik-nlopt')
