@@ -8,7 +8,7 @@
 //     (SerialChain<double, Revolute x N>) and run-time (KinematicTree),
 // side by side with KDL (ChainJntToJacSolver, ChainJntToJacDotSolver) on the
 // same chains and with a literal dense-CMTM route (18 x 18 products, Eq. 30,
-// 32-35 with the errata's corrections), written here.
+// 32-35 with the corrected Eq. 31 of docs/corrections.md), written here.
 //
 // Every route is checked against predik at a random state before timing; a
 // disagreement above 1e-9 aborts the run.
@@ -106,7 +106,7 @@ Mat from_kdl(const KDL::Jacobian& j) {
   return m;
 }
 
-// ---- the literal dense CMTM route (Eq. 30, 32-35; errata) ---------------------
+// ---- the literal dense CMTM route (Eq. 30, 32-35; docs/corrections.md) --------
 
 Eigen::Matrix3d skew3(const Eigen::Vector3d& x) {
   Eigen::Matrix3d s;
@@ -178,7 +178,7 @@ struct DenseCmtm {
       X[i].noalias() = parent * cmtm(A_rel, K * dqi, K * ddqi);
       parent = X[i];
     }
-    // frame n+ : origin of the last frame, world orientation (errata)
+    // frame n+ : origin of the last frame, world orientation (docs/corrections.md, Eq. 32)
     const Mat18& Xn = X.back();
     const Eigen::Matrix3d R = Xn.block<3, 3>(0, 0), Rd = Xn.block<3, 3>(6, 0), Rdd = 2 * Xn.block<3, 3>(12, 0);
     const Eigen::Matrix3d P = Xn.block<3, 3>(3, 0) * R.transpose();                                   // [p x]
@@ -201,7 +201,7 @@ struct DenseCmtm {
           G.block<3, 1>(6 * b + 3, b) = j.axis;
       }
       const Mat18 rel = Xn_inv * X[i];
-      const Eigen::Matrix<double, 18, 3> Jt = rel * G;  // T(J_j), errata's corrected Eq. 31
+      const Eigen::Matrix<double, 18, 3> Jt = rel * G;  // T(J_j), the corrected Eq. 31 (docs/corrections.md)
       out[0].col(j.coordinate) = Jt.block<6, 1>(0, 0);
       out[1].col(j.coordinate) = Jt.block<6, 1>(6, 0);
       out[2].col(j.coordinate) = 2 * Jt.block<6, 1>(12, 0);

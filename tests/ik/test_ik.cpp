@@ -41,7 +41,7 @@ TEST_CASE("rotation_log inverts the exponential map, including near pi") {
   }
 }
 
-TEST_CASE("pose_error is desired minus actual for both parts (errata sign)") {
+TEST_CASE("pose_error is desired minus actual for both parts (corrected Eq. 8)") {
   std::mt19937 rng(8);
   for (int trial = 0; trial < 50; ++trial) {
     CAPTURE(trial);

@@ -61,7 +61,7 @@ TEST_CASE("ExplicitNextStep map is qdot1 = qdot0 + dt a, q1 = q0 + dt qdot0, qdd
   }
 }
 
-TEST_CASE("NewmarkBeta map is the Newmark update (errata form)") {
+TEST_CASE("NewmarkBeta map is the Newmark update (corrected Eq. 22)") {
   std::mt19937 rng(3);
   std::uniform_real_distribution<double> u(0.05, 1.0);
   for (int trial = 0; trial < 30; ++trial) {
@@ -104,7 +104,7 @@ TEST_CASE("cubic B-spline basis: derivatives match finite differences, partition
   }
   CHECK(cubic_bspline_basis<0>(0.0) == doctest::Approx(2.0 / 3.0));
   CHECK(cubic_bspline_basis<0>(1.0) == doctest::Approx(1.0 / 6.0));
-  CHECK(cubic_bspline_basis<1>(1.0) == doctest::Approx(-0.5));  // the errata's sign
+  CHECK(cubic_bspline_basis<1>(1.0) == doctest::Approx(-0.5));  // the corrected Eq. 17 (docs/corrections.md)
   CHECK(cubic_bspline_basis<1>(-1.0) == doctest::Approx(0.5));
 }
 

@@ -1,7 +1,7 @@
 #pragma once
 // Shared helpers for the kinematics tests: random models, polynomial
 // trajectories, a chain-to-tree converter and the literal dense-CMTM oracle
-// (Eq. 30-35 with the errata's Eq. 31), which never touches the structured code.
+// (Eq. 30-35 with the corrected Eq. 31, docs/corrections.md), which never touches the structured code.
 
 #include <algorithm>
 #include <array>
@@ -168,7 +168,7 @@ double rel_err(const A& a, const B& b) {
 /// J, Jdot, ..., J^{(Order)} at link `frame` from 6(Order+1)-square CMTMs:
 /// X_child = X_parent T(placement, 0) T(motion(q), v_rel) (Eq. 30, 33);
 /// Jtilde_j = X_{n+}^{-1} X_j G_j (Eq. 32, 34, 35), whose block (k, 0) is
-/// J_j^{(k)} / k! (errata, Eq. 31). Also checks that Jtilde_j is block Toeplitz.
+/// J_j^{(k)} / k! (the corrected Eq. 31). Also checks that Jtilde_j is block Toeplitz.
 template <int Order>
 std::array<Eigen::MatrixXd, Order + 1> dense_cmtm_jacobians(const KinematicTree<double>& tree,
                                                             const std::vector<Eigen::VectorXd>& qd, std::size_t frame,
@@ -231,7 +231,7 @@ std::array<Eigen::MatrixXd, Order + 1> dense_cmtm_jacobians(const KinematicTree<
     vn[static_cast<std::size_t>(k)].setZero();
     vn[static_cast<std::size_t>(k)].template tail<3>() = pk[static_cast<std::size_t>(k + 1)];
   }
-  const C Xndag(Transform<double>::Translation(pk[0]), vn);  // frame n+: no rotation (errata)
+  const C Xndag(Transform<double>::Translation(pk[0]), vn);  // frame n+: no rotation (docs/corrections.md, Eq. 32)
   const Eigen::MatrixXd Xndag_inv = Xndag.inverse().dense();
 
   std::array<Eigen::MatrixXd, Order + 1> J;

@@ -23,7 +23,7 @@ TEST_CASE("SerialChain (all joint kinds): J..J^(4) against Jets and finite diffe
   }
 }
 
-TEST_CASE("planar 4R arm: FK, J and Jdot against the closed form; the errata's r0") {
+TEST_CASE("planar 4R arm: FK, J and Jdot against the closed form; r0 = p(q0) of Sec. IV-A") {
   using Arm = SerialChain<double, RevoluteZ, RevoluteZ, RevoluteZ, RevoluteZ>;
   Arm::Placements pl;
   pl[0] = Transform<double>::Identity();

@@ -1,5 +1,5 @@
 // Spatial algebra (skew, [v x6], A of Eq. 26-27, SO(3) exp/log) and the CMTM
-// of orders 0..4 (Eq. 30, 33, 34 and the errata's generalization).
+// of orders 0..4 (Eq. 30, 33, 34 and their generalization in docs/corrections.md).
 #include <ceres/jet.h>
 #include <doctest/doctest.h>
 

@@ -1,7 +1,7 @@
 #pragma once
 /// \file
 /// Comprehensive motion transformation matrix of any order (Section III-B,
-/// Eq. 30, 33, 34, and the errata's generalization): `Cmtm<Scalar, Order>` is
+/// Eq. 30, 33, 34, generalized to any order as in docs/corrections.md): `Cmtm<Scalar, Order>` is
 /// the block lower-triangular Toeplitz matrix T(A) of the truncated Taylor
 /// series of the motion transform A(t) (Eq. 26), with Order + 1 block rows of
 /// 6 x 6; Order = 2 is the paper's 18 x 18 matrix. Its k-th sub-diagonal block

@@ -1,6 +1,6 @@
 #pragma once
 /// \file
-/// Task errors and their predicted dynamics (Eq. 8-10 with the errata's corrections):
+/// Task errors and their predicted dynamics (the corrected Eq. 8-10, docs/corrections.md):
 ///   e = [log(R_hat R^T)^vee; p_hat - p]   (desired minus actual, angular first)
 ///   e_hat(t) = exp(-K (t - t_0)) e(t_0),  from edot = -K e.
 

@@ -1,7 +1,7 @@
 #pragma once
 /// \file
 /// PredictiveIK<Model, Parameterization, Solver>: the receding-horizon QP of
-/// Eq. 11 (Eq. 23 for Newmark-beta), with the errata's corrections.
+/// Eq. 11 (Eq. 23 for Newmark-beta), in the corrected forms of docs/corrections.md.
 ///
 /// Variables x = [alpha; s]: alpha (B nv) parameterizes the future trajectory
 /// through the linear map of the parameterization (trajectory/linear_map.hpp),

@@ -3,7 +3,7 @@
 /// World-frame motion of one frame, as filled by forward_kinematics: the
 /// placement world_T_frame and the time derivatives of its origin position and
 /// of its angular velocity, all in world coordinates (the frame `n†` of the
-/// errata: origin of the frame, orientation of the world).
+/// paper: origin of the frame, orientation of the world; docs/corrections.md).
 
 #include <array>
 

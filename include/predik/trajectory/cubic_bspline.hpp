@@ -1,6 +1,6 @@
 #pragma once
 /// \file
-/// Cubic B-spline parameterization (Eq. 12-21 with the errata's corrections).
+/// Cubic B-spline parameterization (the corrected Eq. 12-21, docs/corrections.md).
 ///
 ///   q(t) = sum_{i=1..NB} b_pos((t - t_0)/h - i + 2) c_i,
 ///   qdot(t) = (1/h) sum b_vel(.) c_i,  qddot(t) = (1/h^2) sum b_acc(.) c_i,

@@ -1,7 +1,7 @@
 #pragma once
 /// \file
 /// Newmark-beta implicit integration as a parameterization (Eq. 22 with the
-/// errata's corrections): alpha = qddot_1 and
+/// corrections of docs/corrections.md): alpha = qddot_1 and
 ///   q_1    = beta dt^2 qddot_1 + d_beta,   d_beta  = q_0 + dt qdot_0 + (1/2 - beta) dt^2 qddot_0
 ///   qdot_1 = gamma dt qddot_1 + d_gamma,   d_gamma = qdot_0 + (1 - gamma) dt qddot_0
 /// The constraint of Eq. 23 is evaluated at t_0 + dt (reference, Jacobian and error).

@@ -1,7 +1,7 @@
 #pragma once
 /// \file
 /// The per-joint recursion shared by SerialChain and KinematicTree (any
-/// Scalar), in structured (R, p) form: the errata's "Efficient form" of the
+/// Scalar), in structured (R, p) form: the structured form (docs/corrections.md) of the
 /// CMTM product (Eq. 30, 32), generalized to order K by the Leibniz rule.
 ///
 /// A world vector x that is fixed in a frame with world angular velocity omega
@@ -232,8 +232,8 @@ PREDIK_ALWAYS_INLINE void offset_step(const Transform<S>& offset, const Rotation
 }
 
 /// Column `col` of J^{(k)}, k = 0..Order, for a joint with axis derivatives z
-/// and origin state `joint`, at the origin of `frame` (errata, "Efficient
-/// form", with the Leibniz rule for k > 2):
+/// and origin state `joint`, at the origin of `frame` (the structured form of
+/// Eq. 32 in docs/corrections.md, with the Leibniz rule for k > 2):
 ///   revolute  J^{(k)} = [z^{(k)}; sum_i binom(k, i) z^{(i)} x r^{(k-i)}],  r = p_frame - p_joint
 ///   prismatic J^{(k)} = [0; z^{(k)}].
 /// Accumulate: add factor * column (mimic joints) instead of assigning.
