@@ -3,7 +3,7 @@
 /// Compiler hints used by the hot paths: PREDIK_ALWAYS_INLINE (the inliner's
 /// budget is exhausted in the unrolled joint recursion, and small helpers
 /// would become calls) and PREDIK_RESTRICT (lets the vectorizer skip its
-/// run-time aliasing checks on the structure-of-arrays loops).
+/// run-time aliasing checks, in the loop of detail::sincos_block).
 
 #if defined(__GNUC__) || defined(__clang__)
 #define PREDIK_ALWAYS_INLINE [[gnu::always_inline]] inline

@@ -1,7 +1,7 @@
 #pragma once
 /// \file
 /// The joint recursion and the Jacobian columns for `double` in 4-lane
-/// vector registers (AVX2 + FMA): every 3-vector (a column of R, p and its
+/// vector registers (AVX2): every 3-vector (a column of R, p and its
 /// derivatives, omega and its derivatives, an axis) is one register with an
 /// unused fourth lane, so an addition or a scaling is one instruction and a
 /// cross product is three shuffles, two products and a subtraction. The
