@@ -1,8 +1,8 @@
 // PredictiveIK and its pieces: error dynamics, future Jacobian orders along a
-// real trajectory, the slack-eliminated QP against the slack form, the Newmark
-// QP against Eq. 23 written out by hand, limits and tracking equation, failed
-// QPs as statuses (state not advanced, QP dumped as JSON), orientation and
-// pose tasks converge, a mock model through the IkModel concept.
+// real trajectory, the Newmark QP against Eq. 23 written out by hand, limits
+// and tracking equation, failed QPs as statuses (state not advanced, QP dumped
+// as JSON), setup errors, a mock model through the IkModel concept. The
+// slack-elimination and task-convergence tests are in test_ik_elimination.cpp.
 #include <doctest/doctest.h>
 
 #include <Eigen/Geometry>
