@@ -8,10 +8,9 @@ cpp = meson.get_compiler('cpp')
 
 # ---- the header-only core -------------------------------------------------
 eigen_dep = dependency('eigen3', version: '>=3.4')
-boost_dep = dependency('boost', version: '>=1.74')   # Boost.Hana (header-only)
 inc = include_directories('include')
 
-predik_dep = declare_dependency(include_directories: inc, dependencies: [eigen_dep, boost_dep])
+predik_dep = declare_dependency(include_directories: inc, dependencies: [eigen_dep])
 meson.override_dependency('predik', predik_dep)
 
 # ---- optional components, separate so the core stays light ---------------
@@ -40,6 +39,9 @@ pkg.generate(name: 'predik',
 # Test data in the repository: real robot models (data/robots) and reference QPs (tests/data/qp).
 robots_dir = meson.project_source_root() / 'data' / 'robots'
 qp_data_dir = meson.project_source_root() / 'tests' / 'data' / 'qp'
+
+# the compiled part (predik/config.hpp): the tool, most tests and users may link it
+subdir('src/lib')
 
 if get_option('cli')
   subdir('src')

@@ -3,3 +3,8 @@ foreach ex : ['01_forward_kinematics', '02_jacobian_derivatives']
   exe = executable(ex, ex + '.cpp', dependencies: predik_dep)
   test('example_' + ex, exe, suite: 'examples')
 endforeach
+if urdfdom_dep.found()
+  # links the compiled part of predik (predik/config.hpp)
+  exe = executable('04_urdf_pose_ik', '04_urdf_pose_ik.cpp', dependencies: predik_lib_dep)
+  test('example_04_urdf_pose_ik', exe, args: [robots_dir / 'panda.urdf'], suite: 'examples')
+endif

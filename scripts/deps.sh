@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Installs the Debian 12 packages predik needs, only those that are missing.
 set -euo pipefail
-pkgs=(g++ meson ninja-build pkg-config libeigen3-dev libboost-dev libceres-dev doctest-dev
+pkgs=(g++ meson ninja-build pkg-config libeigen3-dev libceres-dev doctest-dev
       liburdfdom-dev libnlopt-cxx-dev libcli11-dev libfmt-dev nlohmann-json3-dev
       gnuplot-nox libbenchmark-dev liborocos-kdl-dev libtinyxml2-dev)
 missing=()

@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # The test command: installs what is missing, builds, runs every test suite
-# twice (optimized with assertions, then AddressSanitizer + UBSan), and prints
-# one closing line "N passed, N failed".
+# twice (optimized with assertions, then AddressSanitizer + UBSan with
+# float-cast-overflow), warnings as errors, and prints one closing line
+# "N passed, N failed".
 set -uo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 cd "$root"
@@ -23,10 +24,12 @@ run_suite() {  # name, build dir, meson setup args...
   echo "[$name] ${ok:-0} test programs passed, ${fail:-0} failed"
   passed=$((passed + ${ok:-0})); failed=$((failed + ${fail:-0}))
 }
-run_suite release build-test -Doptimization=2 -Ddebug=false -Db_ndebug=false
+run_suite release build-test -Doptimization=2 -Ddebug=false -Db_ndebug=false -Dwerror=true
 if [ "${PREDIK_SKIP_SANITIZERS:-0}" != 1 ]; then
   ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
-    run_suite sanitizers build-asan -Doptimization=1 -Ddebug=false -Db_ndebug=false -Db_sanitize=address,undefined -Db_lundef=false -Dcli=true -Dexamples=false
+    run_suite sanitizers build-asan -Doptimization=1 -Ddebug=false -Db_ndebug=false -Dwerror=true \
+      -Db_sanitize=address,undefined -Dcpp_args=-fsanitize=float-cast-overflow -Dcpp_link_args=-fsanitize=float-cast-overflow \
+      -Db_lundef=false -Dcli=true -Dexamples=false
 fi
 echo "$passed passed, $failed failed"
 [ "$failed" -eq 0 ]

@@ -145,26 +145,25 @@ void run_kinematics(const KinematicsOptions& o) {
 }  // namespace
 #endif
 
-void add_kinematics_command(CLI::App& app) {
+void add_kinematics_command(Command app) {
 #if defined(PREDIK_HAS_URDFDOM)
   auto opts = std::make_shared<KinematicsOptions>();
-  CLI::App* sub = app.add_subcommand(
+  Command sub = app.subcommand(
       "kinematics", "Placement of a frame and its Jacobian with time derivatives, as JSON, for a URDF robot");
-  sub->add_option("--urdf", opts->urdf, "URDF file")->required();
-  sub->add_option("--frame", opts->frame, "link (frame) name")->required();
-  sub->add_option("--q", opts->values[0], "joint positions v1,v2,... (in the order of \"joints\"; default 0)");
-  sub->add_option("--dq", opts->values[1], "joint velocities (default 0)");
-  sub->add_option("--ddq", opts->values[2], "joint accelerations (default 0)");
-  sub->add_option("--dddq", opts->values[3], "joint jerks (default 0)");
-  sub->add_option("--ddddq", opts->values[4], "joint snaps (default 0)");
-  sub->add_option("--order", opts->order,
-                  "highest time derivative K of J to print (0.." + std::to_string(kMaxCliOrder) + ", default 2)");
-  sub->callback([opts] { run_kinematics(*opts); });
+  sub.option("--urdf", opts->urdf, "URDF file").required();
+  sub.option("--frame", opts->frame, "link (frame) name").required();
+  sub.option("--q", opts->values[0], "joint positions v1,v2,... (in the order of \"joints\"; default 0)");
+  sub.option("--dq", opts->values[1], "joint velocities (default 0)");
+  sub.option("--ddq", opts->values[2], "joint accelerations (default 0)");
+  sub.option("--dddq", opts->values[3], "joint jerks (default 0)");
+  sub.option("--ddddq", opts->values[4], "joint snaps (default 0)");
+  sub.option("--order", opts->order,
+             "highest time derivative K of J to print (0.." + std::to_string(kMaxCliOrder) + ", default 2)");
+  sub.callback([opts] { run_kinematics(*opts); });
 #else
-  CLI::App* sub = app.add_subcommand("kinematics", "(unavailable: predik was built without urdfdom)");
+  Command sub = app.subcommand("kinematics", "(unavailable: predik was built without urdfdom)");
   sub->allow_extras();
-  sub->callback(
-      [] { throw Error("the kinematics command needs URDF support; rebuild with urdfdom (-Durdf=enabled)"); });
+  sub.callback([] { throw Error("the kinematics command needs URDF support; rebuild with urdfdom (-Durdf=enabled)"); });
 #endif
 }
 

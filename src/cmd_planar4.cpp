@@ -357,21 +357,21 @@ void run_study(const Args& a) {
 
 }  // namespace
 
-void add_planar4_command(CLI::App& app) {
+void add_planar4_command(Command app) {
   auto args = std::make_shared<Args>();
-  CLI::App* sub = app.add_subcommand("planar4", "the planar 4-DoF experiment of Sec. IV-A/B (CSV, figures, metrics)");
-  auto* method = sub->add_option("--method", args->method, "standard | explicit | newmark | bspline");
-  auto* all = sub->add_flag("--all", args->all, "run every method and write the comparison figure");
-  method->excludes(all);
-  sub->add_option("--out", args->out, "output directory (default planar4_out)");
-  sub->add_option("--study", args->study, "write the K x Q_qddot study, the ablation and the Jacobian accuracy to DIR");
-  sub->add_option("--K", args->o.K, "error gain K (1/s), default 10");
-  sub->add_option("--lambda", args->o.lambda, "slack weight lambda, default 1000");
-  sub->add_option("--w-vel", args->o.w_vel, "Q_qdot = w I, default 1e-3");
-  sub->add_option("--w-acc", args->o.w_acc, "Q_qddot = w I, default 1e-4");
-  sub->add_option("--beta", args->o.beta, "Newmark beta, default 1/2");
-  sub->add_option("--gamma", args->o.gamma, "Newmark gamma, default 11/12");
-  sub->callback([args] {
+  Command sub = app.subcommand("planar4", "the planar 4-DoF experiment of Sec. IV-A/B (CSV, figures, metrics)");
+  Option method = sub.option("--method", args->method, "standard | explicit | newmark | bspline");
+  Option all = sub.flag("--all", args->all, "run every method and write the comparison figure");
+  method.excludes(all);
+  sub.option("--out", args->out, "output directory (default planar4_out)");
+  sub.option("--study", args->study, "write the K x Q_qddot study, the ablation and the Jacobian accuracy to DIR");
+  sub.option("--K", args->o.K, "error gain K (1/s), default 10");
+  sub.option("--lambda", args->o.lambda, "slack weight lambda, default 1000");
+  sub.option("--w-vel", args->o.w_vel, "Q_qdot = w I, default 1e-3");
+  sub.option("--w-acc", args->o.w_acc, "Q_qddot = w I, default 1e-4");
+  sub.option("--beta", args->o.beta, "Newmark beta, default 1/2");
+  sub.option("--gamma", args->o.gamma, "Newmark gamma, default 11/12");
+  sub.callback([args] {
     const Args& a = *args;
     auto positive = [](double v, const char* name) {
       if (!(v > 0) || !std::isfinite(v))

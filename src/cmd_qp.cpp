@@ -76,13 +76,12 @@ void run_qp(const QpOptions& o) {
 
 }  // namespace
 
-void add_qp_command(CLI::App& app) {
+void add_qp_command(Command app) {
   auto opts = std::make_shared<QpOptions>();
-  CLI::App* sub = app.add_subcommand("qp", "Solve a QP given as JSON (P, q, r, A, l, u) and print the result as JSON");
-  sub->add_option("file", opts->file, "QP file (JSON, format of docs/qp.md)")->required();
-  sub->add_option("--solver", opts->solver, "active-set (default) or slsqp")
-      ->check(CLI::IsMember({"active-set", "slsqp"}));
-  sub->callback([opts] { run_qp(*opts); });
+  Command sub = app.subcommand("qp", "Solve a QP given as JSON (P, q, r, A, l, u) and print the result as JSON");
+  sub.option("file", opts->file, "QP file (JSON, format of docs/qp.md)").required();
+  sub.option("--solver", opts->solver, "active-set (default) or slsqp").choices({"active-set", "slsqp"});
+  sub.callback([opts] { run_qp(*opts); });
 }
 
 }  // namespace predik::cli

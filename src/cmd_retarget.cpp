@@ -215,53 +215,49 @@ void run_retarget(const RetargetArgs& a) {
 
 }  // namespace
 
-void add_retarget_commands(CLI::App& app) {
+void add_retarget_commands(Command app) {
   auto args = std::make_shared<ValveDemoArgs>();
-  CLI::App* demo = app.add_subcommand(
+  Command demo = app.subcommand(
       "valve-demo", "Write a seeded synthetic valve-opening motion (two hands turning a wheel) as a target-motion CSV");
-  demo->add_option("--out", args->out, "output CSV file")->required();
-  demo->add_option("--frames", args->frames, "LEFT,RIGHT hand frame names")->capture_default_str();
-  demo->add_option("--center", args->center,
-                   "X,Y,Z wheel center in the robot base frame, m (default 0.36,0,0.36: the shipped hrp4_upper)");
-  demo->add_option("--radius", args->options.radius, "wheel radius, m")->capture_default_str();
-  demo->add_option("--amplitude", args->options.amplitude_deg, "turning amplitude, deg")->capture_default_str();
-  demo->add_option("--cycles", args->options.cycles, "back-and-forth cycles over the duration")->capture_default_str();
-  demo->add_option("--duration", args->options.duration, "duration, s")->capture_default_str();
-  demo->add_option("--rate", args->options.rate, "sample rate, Hz")->capture_default_str();
-  demo->add_option("--noise-pos", args->options.noise_pos, "position noise std per axis, m")->capture_default_str();
-  demo->add_option("--noise-rot", args->options.noise_rot_deg, "rotation noise std per axis, deg")
-      ->capture_default_str();
-  demo->add_option("--seed", args->options.seed, "random seed (std::mt19937_64)")->capture_default_str();
-  demo->callback([args] { run_valve_demo(*args); });
+  demo.option("--out", args->out, "output CSV file").required();
+  demo.option("--frames", args->frames, "LEFT,RIGHT hand frame names").show_default();
+  demo.option("--center", args->center,
+              "X,Y,Z wheel center in the robot base frame, m (default 0.36,0,0.36: the shipped hrp4_upper)");
+  demo.option("--radius", args->options.radius, "wheel radius, m").show_default();
+  demo.option("--amplitude", args->options.amplitude_deg, "turning amplitude, deg").show_default();
+  demo.option("--cycles", args->options.cycles, "back-and-forth cycles over the duration").show_default();
+  demo.option("--duration", args->options.duration, "duration, s").show_default();
+  demo.option("--rate", args->options.rate, "sample rate, Hz").show_default();
+  demo.option("--noise-pos", args->options.noise_pos, "position noise std per axis, m").show_default();
+  demo.option("--noise-rot", args->options.noise_rot_deg, "rotation noise std per axis, deg").show_default();
+  demo.option("--seed", args->options.seed, "random seed (std::mt19937_64)").show_default();
+  demo.callback([args] { run_valve_demo(*args); });
 
   auto ra = std::make_shared<RetargetArgs>();
-  CLI::App* rt = app.add_subcommand(
+  Command rt = app.subcommand(
       "retarget",
       "Convert a target-motion CSV (hand poses) into joint trajectories of a URDF robot with the predictive IK");
-  rt->add_option("--urdf", ra->urdf, "robot description")->required();
-  rt->add_option("--targets", ra->targets, "target-motion CSV (t, then F.px..F.qz per frame F, a link name)")
-      ->required();
-  rt->add_option("--method", ra->method, "standard | newmark | bspline")->capture_default_str();
-  rt->add_option("--tasks", ra->tasks, "position | pose")->capture_default_str();
-  rt->add_option("--out", ra->out, "output directory")->capture_default_str();
-  rt->add_option("--dt", ra->options.dt, "IK time step, s")->capture_default_str();
-  rt->add_option("--gain", ra->options.gain, "K of the error dynamics, 1/s")->capture_default_str();
-  rt->add_option("--slack-weight", ra->options.slack_weight, "lambda of the position rows")->capture_default_str();
-  rt->add_option("--orientation-length", ra->options.orientation_length, "L (m): orientation rows get lambda L^2")
-      ->capture_default_str();
-  rt->add_option("--vel-weight", ra->options.velocity_weight, "Q_qdot = w I")->capture_default_str();
-  rt->add_option("--acc-weight", ra->options.acceleration_weight, "Q_qddot = w I")->capture_default_str();
-  rt->add_option("--posture-weight", ra->options.posture_weight, "Q_q = w I towards the initial posture")
-      ->capture_default_str();
-  rt->add_option("--acc-limit", ra->options.acceleration_limit, "acceleration limit for joints without one, rad/s^2")
-      ->capture_default_str();
-  rt->add_option("--knot-spacing", ra->options.knot_spacing, "B-spline h, s")->capture_default_str();
-  rt->add_option("--pre-roll", ra->options.pre_roll, "s of standard IK onto the first target before t0")
-      ->capture_default_str();
-  rt->add_option("--snapshots", ra->snapshots, "number of posture snapshots")->capture_default_str();
-  rt->add_flag("!--no-compare", ra->compare, "do not also run the standard IK for the comparison");
-  rt->add_flag("!--no-plots", ra->plots, "do not write or render the figures");
-  rt->callback([ra] { run_retarget(*ra); });
+  rt.option("--urdf", ra->urdf, "robot description").required();
+  rt.option("--targets", ra->targets, "target-motion CSV (t, then F.px..F.qz per frame F, a link name)").required();
+  rt.option("--method", ra->method, "standard | newmark | bspline").show_default();
+  rt.option("--tasks", ra->tasks, "position | pose").show_default();
+  rt.option("--out", ra->out, "output directory").show_default();
+  rt.option("--dt", ra->options.dt, "IK time step, s").show_default();
+  rt.option("--gain", ra->options.gain, "K of the error dynamics, 1/s").show_default();
+  rt.option("--slack-weight", ra->options.slack_weight, "lambda of the position rows").show_default();
+  rt.option("--orientation-length", ra->options.orientation_length, "L (m): orientation rows get lambda L^2")
+      .show_default();
+  rt.option("--vel-weight", ra->options.velocity_weight, "Q_qdot = w I").show_default();
+  rt.option("--acc-weight", ra->options.acceleration_weight, "Q_qddot = w I").show_default();
+  rt.option("--posture-weight", ra->options.posture_weight, "Q_q = w I towards the initial posture").show_default();
+  rt.option("--acc-limit", ra->options.acceleration_limit, "acceleration limit for joints without one, rad/s^2")
+      .show_default();
+  rt.option("--knot-spacing", ra->options.knot_spacing, "B-spline h, s").show_default();
+  rt.option("--pre-roll", ra->options.pre_roll, "s of standard IK onto the first target before t0").show_default();
+  rt.option("--snapshots", ra->snapshots, "number of posture snapshots").show_default();
+  rt.flag("!--no-compare", ra->compare, "do not also run the standard IK for the comparison");
+  rt.flag("!--no-plots", ra->plots, "do not write or render the figures");
+  rt.callback([ra] { run_retarget(*ra); });
 }
 
 }  // namespace predik::cli

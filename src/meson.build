@@ -4,5 +4,5 @@ json_dep = dependency('nlohmann_json')
 
 predik_exe = executable('predik',
   'main.cpp', 'cmd_kinematics.cpp', 'cmd_qp.cpp', 'cmd_planar4.cpp', 'cmd_retarget.cpp',
-  dependencies: [predik_dep, predik_urdf_dep, predik_nlopt_dep, cli11_dep, fmt_dep, json_dep],
+  dependencies: [predik_lib_dep, cli11_dep, fmt_dep, json_dep],
   install: true)

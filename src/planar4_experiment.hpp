@@ -255,3 +255,12 @@ inline Metrics metrics(const Run& run) {
 }
 
 }  // namespace predik::planar4
+
+#if PREDIK_EXTERN_TEMPLATES  // compiled once in libpredik (src/lib/planar4_a.cpp, planar4_b.cpp)
+namespace predik {
+extern template class PredictiveIK<planar4::Chain, Euler<double>, planar4::Solver>;
+extern template class PredictiveIK<planar4::Chain, ExplicitNextStep<double>, planar4::Solver>;
+extern template class PredictiveIK<planar4::Chain, NewmarkBeta<double>, planar4::Solver>;
+extern template class PredictiveIK<planar4::Chain, CubicBSpline<5, 8, double>, planar4::Solver>;
+}  // namespace predik
+#endif

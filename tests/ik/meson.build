@@ -7,17 +7,27 @@ test('ik_trajectory',
     link_with: test_main, dependencies: test_deps, cpp_args: test_args),
   suite: 'ik')
 ik_src_inc = include_directories('../../src')
+# links the compiled part (predik/config.hpp), which holds the planar experiment's IK
 test('ik_planar4',
   executable('test_ik_planar4', 'test_planar4.cpp',
-    override_options: ik_fast_build,
     include_directories: ik_src_inc,
-    link_with: test_main, dependencies: test_deps, cpp_args: test_args),
+    link_with: test_main, dependencies: [test_deps, predik_lib_dep], cpp_args: test_args),
   suite: 'ik', timeout: 300)
 ik_json_dep = dependency('nlohmann_json')
 test('ik_predictive',
   executable('test_ik_predictive', 'test_ik.cpp',
     override_options: ik_fast_build,
+    link_with: test_main, dependencies: test_deps, cpp_args: test_args),
+  suite: 'ik', timeout: 300)
+test('ik_failures',
+  executable('test_ik_failures', 'test_ik_failures.cpp',
+    override_options: ik_fast_build,
     link_with: test_main, dependencies: test_deps + [ik_json_dep], cpp_args: test_args),
+  suite: 'ik', timeout: 300)
+test('ik_mock_model',
+  executable('test_ik_mock_model', 'test_ik_mock.cpp',
+    override_options: ik_fast_build,
+    link_with: test_main, dependencies: test_deps, cpp_args: test_args),
   suite: 'ik', timeout: 300)
 test('ik_elimination',
   executable('test_ik_elimination', 'test_ik_elimination.cpp',

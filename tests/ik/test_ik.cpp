@@ -1,17 +1,14 @@
 // PredictiveIK and its pieces: error dynamics, future Jacobian orders along a
 // real trajectory, the Newmark QP against Eq. 23 written out by hand, limits
-// and tracking equation, failed QPs as statuses (state not advanced, QP dumped
-// as JSON), setup errors, a mock model through the IkModel concept. The
-// slack-elimination and task-convergence tests are in test_ik_elimination.cpp.
+// and tracking equation, setup errors. Failed QPs are in test_ik_failures.cpp,
+// the mock model in test_ik_mock.cpp, slack elimination and task convergence
+// in test_ik_elimination.cpp (one file each, so that each compiles quickly).
 #include <doctest/doctest.h>
 
 #include <Eigen/Geometry>
-#include <cstdio>
-#include <fstream>
 #include <random>
 
 #include "predik/ik/ik.hpp"
-#include "predik/io/qp_json.hpp"
 #include "predik/multibody/serial_chain.hpp"
 #include "predik/qp/active_set.hpp"
 #include "predik/trajectory/trajectory.hpp"
@@ -19,7 +16,6 @@
 
 using namespace predik;
 using namespace predik_test;
-using Planar2 = SerialChain<double, RevoluteZ, RevoluteZ>;
 
 TEST_CASE("rotation_log inverts the exponential map, including near pi") {
   std::mt19937 rng(7);
@@ -170,81 +166,6 @@ TEST_CASE(
   }
 }
 
-TEST_CASE("a failed QP is a status: the state is not advanced, the QP can be written as predik qp JSON") {
-  const Chain6 chain = make_chain6();
-  const Eigen::VectorXd q = Eigen::VectorXd::Constant(6, 0.2);
-  const Transform<double> target = placement_at(chain, Eigen::VectorXd::Constant(6, 0.5), "tool");
-  // The joint velocity already exceeds the limit and the acceleration limit cannot bring it back in one step.
-  const Eigen::VectorXd dq = Eigen::VectorXd::Constant(6, 0.6);
-  auto check_failed = [&](auto& ik, const std::string& name, bool box_infeasible) {
-    CAPTURE(name);
-    ik.reset(0.0, q, dq, Eigen::VectorXd::Zero(6));
-    const auto res = ik.step();
-    CHECK(res.status != QpStatus::optimal);
-    CHECK_FALSE(res.advanced);
-    CHECK(ik.state().t == 0.0);
-    CHECK((ik.state().q - q).norm() == 0.0);
-    CHECK((ik.state().dq - dq).norm() == 0.0);
-    CHECK(ik.state().ddq.allFinite());
-    const std::string path = std::string("ik_failed_qp_") + name + ".json";
-    ik.write_problem_json(path);
-    const auto& p = ik.problem();
-    if (box_infeasible) {
-      // lb > ub: the IK reports infeasible without calling the solver; read_qp_json rightly
-      // refuses such a file (l > u), so check the raw JSON.
-      std::ifstream in(path);
-      const auto j = nlohmann::json::parse(in);
-      CHECK(j.at("P").size() == std::size_t(p.num_variables()));
-      CHECK(j.at("q").size() == std::size_t(p.num_variables()));
-      CHECK(j.at("A").size() == j.at("l").size());
-    } else {
-      const QpJsonFile f = read_qp_json(path, false);
-      CHECK(f.problem.num_variables() == p.num_variables());
-      CHECK((f.problem.H - p.H).norm() == doctest::Approx(0.0));
-      CHECK((f.problem.g - p.g).norm() == doctest::Approx(0.0));
-      REQUIRE(f.problem.num_rows() >= p.num_rows());
-      CHECK((f.problem.A.topRows(p.num_rows()) - p.A).norm() == doctest::Approx(0.0));
-      CHECK((f.problem.lA.head(p.num_rows()) - p.lA).norm() == doctest::Approx(0.0));
-    }
-    std::remove(path.c_str());
-    // A later step from a feasible state works again (no stale warm start).
-    ik.reset(0.0, q, Eigen::VectorXd::Zero(6), Eigen::VectorXd::Zero(6));
-    CHECK(ik.step().status == QpStatus::optimal);
-  };
-  auto settings = [](auto& s) {
-    s.velocity_limit = Eigen::VectorXd::Constant(6, 0.5);
-    s.acceleration_limit = Eigen::VectorXd::Constant(6, 1.0);
-    s.velocity_weight = Eigen::VectorXd::Constant(6, 1e-3);
-    s.acceleration_weight = Eigen::VectorXd::Constant(6, 1e-4);
-  };
-  {
-    using IK = PredictiveIK<Chain6, NewmarkBeta<>, Solver>;
-    IK::Settings s;
-    settings(s);
-    IK ik(chain, NewmarkBeta<>(0.005, 0.5, 11.0 / 12.0), {Task<double>("tool", TaskKind::pose, fixed_target(target))},
-          s);
-    check_failed(ik, "newmark", true);
-  }
-  {
-    using IK = PredictiveIK<Chain6, CubicBSpline<5, 8>, Solver>;
-    IK::Settings s;
-    settings(s);
-    IK ik(chain, CubicBSpline<5, 8>(0.005, 0.02), {Task<double>("tool", TaskKind::pose, fixed_target(target))}, s);
-    check_failed(ik, "bspline", false);
-  }
-  {
-    // A non-finite state is invalid input, never a NaN step.
-    using IK = PredictiveIK<Chain6, NewmarkBeta<>, Solver>;
-    IK ik(chain, NewmarkBeta<>(0.005, 0.5, 0.9), {Task<double>("tool", TaskKind::pose, fixed_target(target))});
-    Eigen::VectorXd qn = q;
-    qn[2] = std::nan("");
-    ik.reset(0.0, qn, Eigen::VectorXd::Zero(6), Eigen::VectorXd::Zero(6));
-    const auto r = ik.step();
-    CHECK(r.status == QpStatus::invalid_input);
-    CHECK_FALSE(r.advanced);
-  }
-}
-
 TEST_CASE("setup errors throw and name the culprit") {
   const Chain6 chain = make_chain6();
   const Transform<double> target = Transform<double>::Identity();
@@ -269,111 +190,4 @@ TEST_CASE("setup errors throw and name the culprit") {
   CHECK(message_of([&] { IK(chain, nb, {Task<double>("tool", TaskKind::pose, nullptr)}); }).find("reference") !=
         std::string::npos);
   CHECK_THROWS_AS(TaskAxes::linear("xw"), std::invalid_argument);
-}
-
-// ---------------------------------------------------------------------------
-// A mock model (analytic 2-link planar arm) through the IkModel concept: the IK
-// on it must match the IK on the equivalent SerialChain.
-namespace mock {
-
-struct Planar2Mock {
-  using Scalar = double;
-  static constexpr int NV = 2;
-  using Vector = Eigen::Vector2d;
-  struct Data {
-    explicit Data(const Planar2Mock&) {}
-    Eigen::Vector2d q, dq, ddq;
-  };
-  Eigen::Index nv() const { return 2; }
-  int frame_index(const std::string& name) const {
-    if (name != "tip") throw std::invalid_argument("unknown frame '" + name + "'");
-    return 0;
-  }
-  Vector position_lower() const { return Vector::Constant(-INFINITY); }
-  Vector position_upper() const { return Vector::Constant(INFINITY); }
-  Vector velocity_limit() const { return Vector::Constant(0.7); }
-  Vector acceleration_limit() const { return Vector::Constant(INFINITY); }
-};
-
-template <class A, class B, class C>
-void forward_kinematics(const Planar2Mock&, Planar2Mock::Data& d, const A& q, const B& dq, const C& ddq) {
-  d.q = q;
-  d.dq = dq;
-  d.ddq = ddq;
-}
-
-/// Tip of two unit links; J columns [0 0 1 | z x (p - p_j)] and their time derivatives, analytically.
-template <int Order>
-void frame_jacobians(const Planar2Mock&, const Planar2Mock::Data& d, int,
-                     std::array<Eigen::Matrix<double, 6, 2>, Order + 1>& out) {
-  const double t1 = d.q[0], t2 = d.q[0] + d.q[1];
-  const double w1 = d.dq[0], w2 = d.dq[0] + d.dq[1];
-  const double a1 = d.ddq[0], a2 = d.ddq[0] + d.ddq[1];
-  // r_j = p_tip - p_j; for joint 1 both links, for joint 2 the second link only.
-  // z x r = (-r_y, r_x). Link k contributes L (cos t_k, sin t_k).
-  auto link = [](double t, double w, double a, int order) {
-    Eigen::Vector2d c(std::cos(t), std::sin(t)), s(-std::sin(t), std::cos(t));
-    if (order == 0) return c;
-    if (order == 1) return Eigen::Vector2d(w * s);
-    return Eigen::Vector2d(a * s - w * w * c);
-  };
-  for (int k = 0; k <= Order; ++k) {
-    const Eigen::Vector2d r2 = link(t2, w2, a2, k), r1 = link(t1, w1, a1, k) + r2;
-    out[std::size_t(k)].setZero();
-    if (k == 0) out[0].row(2).setOnes();
-    out[std::size_t(k)](3, 0) = -r1.y();
-    out[std::size_t(k)](4, 0) = r1.x();
-    out[std::size_t(k)](3, 1) = -r2.y();
-    out[std::size_t(k)](4, 1) = r2.x();
-  }
-}
-
-inline Transform<double> frame_placement(const Planar2Mock&, const Planar2Mock::Data& d, int) {
-  Transform<double> T;
-  const double t1 = d.q[0], t2 = d.q[0] + d.q[1];
-  T.R = Eigen::AngleAxisd(t2, Eigen::Vector3d::UnitZ()).toRotationMatrix();
-  T.p = Eigen::Vector3d(std::cos(t1) + std::cos(t2), std::sin(t1) + std::sin(t2), 0);
-  return T;
-}
-
-}  // namespace mock
-
-TEST_CASE("IkModel concept: a mock analytic model gives the same IK steps as the SerialChain") {
-  static_assert(IkModel<mock::Planar2Mock>);
-  static_assert(IkModel<Planar2>);
-  Planar2::Placements pl;
-  pl[0] = Transform<double>::Identity();
-  pl[1] = Transform<double>::Identity();
-  pl[1].p = Eigen::Vector3d(1, 0, 0);
-  Planar2 chain(pl);
-  Transform<double> tip = Transform<double>::Identity();
-  tip.p = Eigen::Vector3d(1, 0, 0);
-  chain.add_frame("tip", 1, tip);
-  chain.set_velocity_limit(Eigen::Vector2d::Constant(0.7));
-  const mock::Planar2Mock mock_model;
-  const auto reference = [](const double& t, TaskReference<double>& out) {
-    out.pose.p = Eigen::Vector3d(1.2 + 0.3 * std::cos(t), 0.8 + 0.3 * std::sin(t), 0);
-    out.velocity.setZero();
-    out.velocity.segment<2>(3) = Eigen::Vector2d(-0.3 * std::sin(t), 0.3 * std::cos(t));
-  };
-  Task<double> task("tip", TaskKind::position, reference, 10.0, 1000.0);
-  task.axes = TaskAxes::linear("xy");
-  using Param = CubicBSpline<5, 4>;
-  PredictiveIK<Planar2, Param, Solver>::Settings s1;
-  PredictiveIK<mock::Planar2Mock, Param, Solver>::Settings s2;
-  s1.velocity_weight = s2.velocity_weight = Eigen::VectorXd::Constant(2, 1e-3);
-  s1.acceleration_weight = s2.acceleration_weight = Eigen::VectorXd::Constant(2, 1e-4);
-  PredictiveIK<Planar2, Param, Solver> a(chain, Param(0.01, 0.02), {task}, s1);
-  PredictiveIK<mock::Planar2Mock, Param, Solver> b(mock_model, Param(0.01, 0.02), {task}, s2);
-  const Eigen::Vector2d q0(0.3, 1.2);
-  a.reset(0.0, q0, Eigen::Vector2d::Zero(), Eigen::Vector2d::Zero());
-  b.reset(0.0, q0, Eigen::Vector2d::Zero(), Eigen::Vector2d::Zero());
-  for (int k = 0; k < 200; ++k) {
-    CAPTURE(k);
-    REQUIRE(a.step().status == QpStatus::optimal);
-    REQUIRE(b.step().status == QpStatus::optimal);
-    REQUIRE((a.state().q - b.state().q).norm() < 1e-9);
-    REQUIRE(a.state().dq.cwiseAbs().maxCoeff() <= 0.7 + 1e-7);
-  }
-  CHECK(a.task_error(0).segment<2>(3).norm() < 0.01);  // tracks the circle
 }

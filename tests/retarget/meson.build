@@ -4,8 +4,9 @@ test_retarget_io = executable('test_retarget_io', 'test_target_io.cpp', 'odr_sec
 test('retarget_io', test_retarget_io, suite: 'retarget')
 
 if urdfdom_dep.found()
+  # links the compiled part (predik/config.hpp): the tree IK instantiations are not compiled again here
   test_retarget = executable('test_retarget', 'test_retarget.cpp',
-    link_with: test_main, dependencies: [test_deps, predik_urdf_dep], cpp_args: test_args)
+    link_with: test_main, dependencies: [test_deps, predik_lib_dep], cpp_args: test_args)
   test('retarget', test_retarget, suite: 'retarget', timeout: 600)
 endif
 

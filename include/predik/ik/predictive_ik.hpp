@@ -557,3 +557,16 @@ class PredictiveIK {
 };
 
 }  // namespace predik
+
+#include "predik/config.hpp"
+#if PREDIK_EXTERN_TEMPLATES  // compiled once in libpredik (src/lib/predictive_ik_*.cpp)
+#include "predik/multibody/kinematic_tree.hpp"
+#include "predik/qp/active_set.hpp"
+#include "predik/trajectory/trajectory.hpp"
+namespace predik {
+extern template class PredictiveIK<KinematicTree<double>, Euler<double>, ActiveSetSolver<double>>;
+extern template class PredictiveIK<KinematicTree<double>, ExplicitNextStep<double>, ActiveSetSolver<double>>;
+extern template class PredictiveIK<KinematicTree<double>, NewmarkBeta<double>, ActiveSetSolver<double>>;
+extern template class PredictiveIK<KinematicTree<double>, CubicBSpline<5, 8, double>, ActiveSetSolver<double>>;
+}  // namespace predik
+#endif

@@ -587,7 +587,7 @@ inline void tree_fk_simd(const KinematicTree<double>& model, KinematicTreeData<d
 #endif
 
 template <int K, class Scalar>
-inline void tree_fk(const KinematicTree<Scalar>& model, KinematicTreeData<Scalar>& data) {
+void tree_fk(const KinematicTree<Scalar>& model, KinematicTreeData<Scalar>& data) {
 #if PREDIK_SIMD_AVX2
   if constexpr (std::is_same_v<Scalar, double>) {
     tree_fk_simd<K>(model, data);
@@ -784,3 +784,28 @@ const FrameState<Scalar>& frame_state(const KinematicTree<Scalar>& model, const 
 }
 
 }  // namespace predik
+
+#include "predik/config.hpp"
+#if PREDIK_EXTERN_TEMPLATES  // compiled once in libpredik (src/lib/kinematic_tree.cpp)
+namespace predik {
+extern template class KinematicTree<double>;
+extern template struct KinematicTreeData<double>;
+namespace detail {
+extern template void tree_fk<0, double>(const KinematicTree<double>&, KinematicTreeData<double>&);
+extern template void tree_fk<1, double>(const KinematicTree<double>&, KinematicTreeData<double>&);
+extern template void tree_fk<2, double>(const KinematicTree<double>&, KinematicTreeData<double>&);
+extern template void tree_fk<3, double>(const KinematicTree<double>&, KinematicTreeData<double>&);
+extern template void tree_fk<4, double>(const KinematicTree<double>&, KinematicTreeData<double>&);
+}  // namespace detail
+#define PREDIK_TREE_JACOBIANS(ORDER)                                               \
+  extern template void frame_jacobians<ORDER, double>(                             \
+      const KinematicTree<double>&, const KinematicTreeData<double>&, std::size_t, \
+      std::array<Eigen::Matrix<double, 6, Eigen::Dynamic>, ORDER + 1>&);
+PREDIK_TREE_JACOBIANS(0)
+PREDIK_TREE_JACOBIANS(1)
+PREDIK_TREE_JACOBIANS(2)
+PREDIK_TREE_JACOBIANS(3)
+PREDIK_TREE_JACOBIANS(4)
+#undef PREDIK_TREE_JACOBIANS
+}  // namespace predik
+#endif

@@ -40,12 +40,8 @@
 #include <system_error>
 #include <vector>
 
-#include <Eigen/Geometry>
-#include <console_bridge/console.h>
-#include <urdf_parser/urdf_parser.h>
-
+#include "predik/config.hpp"
 #include "predik/multibody/kinematic_tree.hpp"
-#include "predik/multibody/urdf_xml.hpp"
 
 namespace predik {
 
@@ -54,6 +50,27 @@ namespace predik {
 struct UrdfError : std::runtime_error {
   using std::runtime_error::runtime_error;
 };
+
+/// Loads a URDF description held in `xml`; `source_name` (a file name, say)
+/// prefixes every error message. Throws UrdfError.
+PREDIK_INLINE KinematicTree<double> load_urdf_string(const std::string& xml,
+                                                     const std::string& source_name = "<string>");
+
+/// Loads the URDF file at `path`. Throws UrdfError naming the file.
+PREDIK_INLINE KinematicTree<double> load_urdf_file(const std::string& path);
+
+}  // namespace predik
+
+// The definitions: here for header-only use, in libpredik (src/lib/urdf.cpp)
+// with PREDIK_SEPARATE_COMPILATION (predik/config.hpp).
+#if PREDIK_HEADER_DEFINITIONS
+#include <Eigen/Geometry>
+#include <console_bridge/console.h>
+#include <urdf_parser/urdf_parser.h>
+
+#include "predik/multibody/urdf_xml.hpp"
+
+namespace predik {
 
 namespace detail {
 
@@ -296,9 +313,7 @@ inline Eigen::Matrix3d rotation_from_urdf(const urdf::Rotation& r) {
 
 }  // namespace detail
 
-/// Loads a URDF description held in `xml`; `source_name` (a file name, say)
-/// prefixes every error message. Throws UrdfError.
-inline KinematicTree<double> load_urdf_string(const std::string& xml, const std::string& source_name = "<string>") {
+PREDIK_INLINE KinematicTree<double> load_urdf_string(const std::string& xml, const std::string& source_name) {
   using detail::XmlElement;
   constexpr double inf = std::numeric_limits<double>::infinity();
 
@@ -389,8 +404,7 @@ inline KinematicTree<double> load_urdf_string(const std::string& xml, const std:
   return tree;
 }
 
-/// Loads the URDF file at `path`. Throws UrdfError naming the file.
-inline KinematicTree<double> load_urdf_file(const std::string& path) {
+PREDIK_INLINE KinematicTree<double> load_urdf_file(const std::string& path) {
   std::error_code ec;
   if (std::filesystem::is_directory(path, ec))
     throw UrdfError("cannot read URDF file '" + path + "': it is a directory");
@@ -403,3 +417,4 @@ inline KinematicTree<double> load_urdf_file(const std::string& path) {
 }
 
 }  // namespace predik
+#endif  // PREDIK_HEADER_DEFINITIONS

@@ -1106,3 +1106,10 @@ static_assert(QpSolver<ActiveSetSolver<double, 13, 6>>);
 static_assert(QpSolver<ActiveSetSolver<double>>);
 
 }  // namespace predik
+
+#include "predik/config.hpp"
+#if PREDIK_EXTERN_TEMPLATES  // compiled once in libpredik (src/lib/active_set.cpp)
+namespace predik {
+extern template class ActiveSetSolver<double>;
+}  // namespace predik
+#endif

@@ -298,3 +298,10 @@ class NloptSlsqpSolver {
 static_assert(QpSolver<NloptSlsqpSolver<double>>);
 
 }  // namespace predik
+
+#include "predik/config.hpp"
+#if PREDIK_EXTERN_TEMPLATES  // compiled once in libpredik (src/lib/nlopt_slsqp.cpp)
+namespace predik {
+extern template class NloptSlsqpSolver<double>;
+}  // namespace predik
+#endif

@@ -1,0 +1,34 @@
+#pragma once
+/// \file
+/// Header-only or separately compiled.
+///
+/// predik is header-only: include a header and everything it needs is
+/// instantiated in your translation unit. The common `double` types (URDF
+/// loading, `KinematicTree<double>` and its algorithms, `ActiveSetSolver<double>`,
+/// `NloptSlsqpSolver<double>`, `PredictiveIK` on a `KinematicTree<double>` with
+/// each parameterization and the active-set solver) are also compiled once in
+/// the library `libpredik` (`src/lib/`). A program that links it defines
+/// `PREDIK_SEPARATE_COMPILATION` (meson's `dependency('predik-lib')` does) in
+/// every translation unit: the headers then declare those instantiations
+/// `extern template` and declare, instead of define, the non-template
+/// functions the library holds, so they are not compiled again in each file.
+///
+/// All translation units of a program must agree on the macro (and, as with
+/// Eigen, on flags such as -mavx2 that change code paths): the library is the
+/// portable build unless it was compiled with those flags too.
+
+#if defined(PREDIK_SEPARATE_COMPILATION)
+/// Non-template functions that the library holds: declared in the header,
+/// defined by the one library file that sets PREDIK_DEFINE_COMPILED_FUNCTIONS.
+#define PREDIK_EXTERN_TEMPLATES 1
+#define PREDIK_INLINE
+#if defined(PREDIK_DEFINE_COMPILED_FUNCTIONS)
+#define PREDIK_HEADER_DEFINITIONS 1
+#else
+#define PREDIK_HEADER_DEFINITIONS 0
+#endif
+#else
+#define PREDIK_EXTERN_TEMPLATES 0
+#define PREDIK_INLINE inline
+#define PREDIK_HEADER_DEFINITIONS 1
+#endif

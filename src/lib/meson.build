@@ -1,0 +1,24 @@
+# libpredik: the common double instantiations and the non-template functions,
+# compiled once (include/predik/config.hpp). One file per heavy instantiation,
+# so that the files build in parallel and none takes long.
+predik_lib_src = ['kinematic_tree.cpp', 'active_set.cpp', 'predictive_ik_euler.cpp', 'predictive_ik_explicit.cpp',
+                  'predictive_ik_newmark.cpp', 'predictive_ik_bspline.cpp', 'planar4_a.cpp', 'planar4_b.cpp']
+predik_lib_deps = [predik_dep]
+if urdfdom_dep.found()
+  predik_lib_src += 'urdf.cpp'
+  predik_lib_deps += predik_urdf_dep
+endif
+if nlopt_dep.found()
+  predik_lib_src += 'nlopt_slsqp.cpp'
+  predik_lib_deps += predik_nlopt_dep
+endif
+predik_lib = static_library('predik', predik_lib_src,
+  include_directories: include_directories('..'),
+  cpp_args: ['-DPREDIK_SEPARATE_COMPILATION=1'],
+  dependencies: predik_lib_deps,
+  install: true)
+# Link this instead of predik_dep for the compiled part: it sets the macro for
+# every file of the program (and brings urdfdom / NLopt when they were found).
+predik_lib_dep = declare_dependency(link_with: predik_lib, compile_args: ['-DPREDIK_SEPARATE_COMPILATION=1'],
+  dependencies: predik_lib_deps)
+meson.override_dependency('predik-lib', predik_lib_dep)
