@@ -37,3 +37,8 @@ if get_option('cli')
   test('qp_cli_bad_solver', predik_exe, args: ['qp', mm_dir / 'HS21.json', '--solver', 'simplex'],
     should_fail: true, suite: 'qp')
 endif
+
+# IK-shaped families at n = 30..240: many active bounds, dependent equalities, infeasible boxes
+test_qp_ik_families = executable('test_qp_ik_families', 'test_qp_ik_families.cpp',
+  link_with: test_main, dependencies: test_deps, cpp_args: test_args)
+test('qp_ik_families', test_qp_ik_families, suite: 'qp', timeout: 300)

@@ -1,0 +1,324 @@
+#pragma once
+/// \file
+/// The warm-start fast path of ActiveSetSolver ("guess and verify"): the previous working
+/// set is solved directly as an equality-constrained QP over the free variables (the bounds
+/// of W fix theirs), with a Schur complement on its rows, and accepted only when the KKT
+/// conditions hold. See docs/qp.md.
+
+#include <Eigen/Core>
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "predik/qp/active_set_factor.hpp"
+#include "predik/qp/active_set_tuning.hpp"
+#include "predik/qp/problem.hpp"
+#include "predik/qp/result.hpp"
+
+namespace predik::detail {
+
+namespace tn = active_set_tuning;
+
+template <class Scalar, int N, int M>
+class WarmGuess {
+ public:
+  using Problem = QpProblem<Scalar, N, M>;
+  using Result = QpResult<Scalar, N, M>;
+  using VecN = Eigen::Matrix<Scalar, N, 1>;
+  using MatNN = Eigen::Matrix<Scalar, N, N>;
+  using MatL = Eigen::Matrix<Scalar, N, N, (N == 1) ? Eigen::ColMajor : Eigen::RowMajor>;
+
+  void reserve(Eigen::Index nn) {
+    x_.resize(nn);
+    d_.resize(nn);
+    v_.resize(nn);
+    r_.resize(nn);
+    z_.resize(nn);
+    bw_.resize(nn);
+    e1_.resize(nn);
+    dx_.resize(nn);
+    w_.resize(nn);
+    act_side_.resize(nn);
+    fix_.resize(nn);
+    free_.resize(nn);
+    fixed_.resize(nn);
+    wrow_.resize(nn);
+    Kf_.resize(nn, nn);
+    V_.resize(nn, nn);
+    S_.resize(nn, nn);
+  }
+
+  /// Warm-start fast path ("guess and verify"). Takes the working set W of `res`
+  /// (plus every equality of p), fixes the variables of its bounds, and solves the
+  /// equality-constrained QP of W over the free variables F directly:
+  ///   H_FF x_F + A_WF^T y = c := -(g_F + H_FB x_B),   A_WF x_F = e := t_W - A_WB x_B,
+  /// with H_FF = K K^T (Cholesky; K = the diagonal of L when H is diagonal),
+  /// V = K^{-1} A_WF^T, the Schur complement S = V^T V = C C^T (Cholesky),
+  ///   S y = V^T K^{-1} c - e,   K^T x_F = K^{-1} c - V y,
+  /// and the bound multipliers from stationarity, y_B = -(H x + g + A^T y)_B.
+  /// The point is accepted only if it satisfies the KKT conditions: every bound and
+  /// row feasible (feas_tol), the sides of W held, the multipliers of the
+  /// inequalities of W of the right sign, and the stationarity residual on F
+  /// small; H is positive definite here (rho == 0), so KKT means optimal. Then
+  /// res is written (0 iterations) and true returned; otherwise false and nothing
+  /// of res is changed (the dual method then starts from the same working set).
+  /// O(n m + |W|^2 n) for diagonal H, plus O(|F|^3) for the Cholesky of H_FF otherwise.
+  bool verify(const Problem& p, const HessianFactor<Scalar, N>& hf, const QpSettings& s, Result& res) {
+    tol_ = Scalar(s.tolerance);
+    n_ = p.num_variables();
+    m_ = p.num_rows();
+    using std::abs;
+    using std::sqrt;
+    const Eigen::Index n = n_, m = m_;
+    const Scalar inf = std::numeric_limits<Scalar>::infinity();
+    // Plain loops over elements: at these sizes (n ~ 13) the set-up of small dynamic
+    // Eigen blocks costs more than the arithmetic.
+    // --- W: fixed variables (fix_: 0 free, 1 lower, -1 upper, 2 equality) and rows ---
+    Eigen::Index f = 0, nb = 0;
+    for (Eigen::Index i = 0; i < n; ++i) {
+      const ActiveSide as = res.active_bounds(i);
+      const Scalar l = p.lb(i), u = p.ub(i);
+      int st = 0;
+      if (l == u)
+        st = 2;
+      else if (as == ActiveSide::lower && l > -inf)
+        st = 1;
+      else if (as == ActiveSide::upper && u < inf)
+        st = -1;
+      fix_(i) = st;
+      if (st == 0) {
+        free_(f++) = int(i);
+        x_(i) = Scalar(0);
+      } else {
+        fixed_(nb++) = int(i);
+        x_(i) = st == -1 ? u : l;
+      }
+    }
+    // rows of W: act_side_ holds 1 (lower), -1 (upper), 2 (equality) for wrow_
+    Eigen::Index kr = 0;
+    for (Eigen::Index j = 0; j < m; ++j) {
+      const ActiveSide as = res.active_rows(j);
+      const Scalar l = p.lA(j), u = p.uA(j);
+      int st = 0;
+      if (l == u)
+        st = 2;
+      else if (as == ActiveSide::lower && l > -inf)
+        st = 1;
+      else if (as == ActiveSide::upper && u < inf)
+        st = -1;
+      if (st == 0) continue;
+      // more rows than free variables: dependent, left to the dual method (a zero
+      // row is caught below by the pivot test of the Schur complement)
+      if (kr >= f) return false;
+      wrow_(kr) = int(j);
+      act_side_(kr) = st;
+      bw_(kr) = st == -1 ? u : l;  // t_j
+      ++kr;
+    }
+    // --- right-hand sides: c on F (in d_), e = t - A_WB x_B on the rows of W (in bw_) ---
+    if (hf.diag) {
+      for (Eigen::Index a = 0; a < f; ++a) d_(a) = -p.g(free_(a));
+    } else {
+      for (Eigen::Index a = 0; a < f; ++a) {
+        const Eigen::Index i = free_(a);
+        Scalar t = p.g(i);
+        for (Eigen::Index b = 0; b < nb; ++b) t += p.H(i, fixed_(b)) * x_(fixed_(b));
+        d_(a) = -t;
+      }
+    }
+    for (Eigen::Index r = 0; r < kr; ++r) {
+      const Eigen::Index j = wrow_(r);
+      Scalar t = bw_(r);
+      for (Eigen::Index b = 0; b < nb; ++b) t -= p.A(j, fixed_(b)) * x_(fixed_(b));
+      bw_(r) = t;
+    }
+    // --- K K^T = H_FF; v = K^{-1} c; V = K^{-1} A_WF^T (column r of V_ for row r of W) ---
+    if (hf.diag) {
+      for (Eigen::Index a = 0; a < f; ++a) {
+        const Scalar ki = hf.dinv(free_(a));  // 1 / L_ii
+        v_(a) = d_(a) * ki;
+      }
+      for (Eigen::Index r = 0; r < kr; ++r) {
+        const Eigen::Index j = wrow_(r);
+        for (Eigen::Index a = 0; a < f; ++a) V_(a, r) = p.A(j, free_(a)) * hf.dinv(free_(a));
+      }
+    } else {
+      for (Eigen::Index b = 0; b < f; ++b) {
+        const Eigen::Index ib = free_(b);
+        Scalar s = p.H(ib, ib) - Kf_.row(b).head(b).squaredNorm();
+        if (!(s > Scalar(0))) return false;
+        const Scalar kbb = sqrt(s);
+        Kf_(b, b) = kbb;
+        for (Eigen::Index a = b + 1; a < f; ++a)
+          Kf_(a, b) = (p.H(free_(a), ib) - Kf_.row(a).head(b).dot(Kf_.row(b).head(b))) / kbb;
+      }
+      for (Eigen::Index a = 0; a < f; ++a) {
+        const Eigen::Index i = free_(a);
+        const Scalar kaa = Kf_(a, a);
+        v_(a) = (d_(a) - Kf_.row(a).head(a).dot(v_.head(a))) / kaa;
+        for (Eigen::Index r = 0; r < kr; ++r)
+          V_(a, r) = (p.A(wrow_(r), i) - Kf_.row(a).head(a).dot(V_.col(r).head(a))) / kaa;
+      }
+    }
+    // --- S = V^T V = C C^T (C in the lower triangle of S_); y = S^{-1}(V^T v - e) in r_ ---
+    for (Eigen::Index r = 0; r < kr; ++r) {
+      const Scalar* vr = &V_(0, r);
+      for (Eigen::Index q = r; q < kr; ++q) S_(q, r) = dot_n(&V_(0, q), vr, f);
+      r_(r) = dot_n(vr, v_.data(), f) - bw_(r);
+    }
+    for (Eigen::Index r = 0; r < kr; ++r) {
+      const Scalar srr = S_(r, r);
+      Scalar s = srr;
+      for (Eigen::Index q = 0; q < r; ++q) s -= S_(r, q) * S_(r, q);
+      // a (nearly) dependent row of W: left to the dual method
+      if (!(s > Scalar(tn::guess_pivot) * srr)) return false;
+      const Scalar crr = sqrt(s);
+      S_(r, r) = crr;
+      for (Eigen::Index q = r + 1; q < kr; ++q) {
+        Scalar t = S_(q, r);
+        for (Eigen::Index l = 0; l < r; ++l) t -= S_(q, l) * S_(r, l);
+        S_(q, r) = t / crr;
+      }
+    }
+    for (Eigen::Index r = 0; r < kr; ++r) {
+      Scalar t = r_(r);
+      for (Eigen::Index l = 0; l < r; ++l) t -= S_(r, l) * r_(l);
+      r_(r) = t / S_(r, r);
+    }
+    for (Eigen::Index r = kr - 1; r >= 0; --r) {
+      Scalar t = r_(r);
+      for (Eigen::Index l = r + 1; l < kr; ++l) t -= S_(l, r) * r_(l);
+      r_(r) = t / S_(r, r);
+    }
+    // --- x_F: K^T x_F = v - V y ---
+    for (Eigen::Index a = 0; a < f; ++a) z_(a) = v_(a);
+    for (Eigen::Index r = 0; r < kr; ++r) {
+      const Scalar yr = r_(r);
+      for (Eigen::Index a = 0; a < f; ++a) z_(a) -= V_(a, r) * yr;
+    }
+    if (hf.diag) {
+      for (Eigen::Index a = 0; a < f; ++a) x_(free_(a)) = z_(a) * hf.dinv(free_(a));
+    } else {
+      for (Eigen::Index a = f - 1; a >= 0; --a) {
+        Scalar t = z_(a);
+        for (Eigen::Index b = a + 1; b < f; ++b) t -= Kf_(b, a) * z_(b);
+        z_(a) = t / Kf_(a, a);
+        x_(free_(a)) = z_(a);
+      }
+    }
+    // --- verify: finite, primal feasibility of every bound and row, W held ---
+    // (x * 0 is 0 for finite x, NaN otherwise)
+    Scalar nanchk(0);
+    for (Eigen::Index a = 0; a < f; ++a) nanchk += x_(free_(a)) * Scalar(0);
+    for (Eigen::Index r = 0; r < kr; ++r) nanchk += r_(r) * Scalar(0);
+    if (!(nanchk == Scalar(0))) return false;
+    for (Eigen::Index a = 0; a < f; ++a) {
+      const Eigen::Index i = free_(a);
+      if (x_(i) - p.lb(i) < -feas_tol(p.lb(i)) || p.ub(i) - x_(i) < -feas_tol(p.ub(i))) return false;
+    }
+    {
+      const Eigen::Index sa = Problem::MatrixMN::IsRowMajor ? 1 : p.A.outerStride();
+      Eigen::Index r = 0;
+      for (Eigen::Index j = 0; j < m; ++j) {
+        const Scalar ax = n > 0 ? dot_n(&p.A(j, 0), x_.data(), n, sa) : Scalar(0);
+        if (r < kr && wrow_(r) == j) {
+          const Scalar t = act_side_(r) == -1 ? p.uA(j) : p.lA(j);
+          if (abs(ax - t) > feas_tol(t)) return false;
+          ++r;
+          continue;
+        }
+        if (ax - p.lA(j) < -feas_tol(p.lA(j)) || p.uA(j) - ax < -feas_tol(p.uA(j))) return false;
+      }
+    }
+    // --- stationarity: w = H x + g + A_W^T y (in w_; A_W^T y in e1_, H x in dx_);
+    //     y_B = -w_B, the residual is w_F ---
+    for (Eigen::Index i = 0; i < n; ++i) e1_(i) = Scalar(0);
+    for (Eigen::Index r = 0; r < kr; ++r) {
+      const Eigen::Index j = wrow_(r);
+      const Scalar yr = r_(r);
+      for (Eigen::Index i = 0; i < n; ++i) e1_(i) += p.A(j, i) * yr;
+    }
+    if (hf.diag) {
+      for (Eigen::Index i = 0; i < n; ++i) dx_(i) = p.H(i, i) * x_(i);
+    } else {
+      dx_.head(n).noalias() = p.H * x_.head(n);
+    }
+    Scalar hx(0), gm(0), aty(0);
+    for (Eigen::Index i = 0; i < n; ++i) {
+      hx = std::max(hx, Scalar(abs(dx_(i))));
+      gm = std::max(gm, Scalar(abs(p.g(i))));
+      aty = std::max(aty, Scalar(abs(e1_(i))));
+      w_(i) = dx_(i) + p.g(i) + e1_(i);
+    }
+    const Scalar sc = Scalar(1) + std::max({hx, gm, aty});
+    Scalar res_f(0);
+    for (Eigen::Index a = 0; a < f; ++a) res_f = std::max(res_f, Scalar(abs(w_(free_(a)))));
+    if (!(res_f <= Scalar(tn::guess_stationarity) * tol_ * sc)) return false;
+    // --- dual feasibility: u >= 0 on the inequalities of W (y < 0 at lower, > 0 at upper) ---
+    Scalar umax(0);
+    for (Eigen::Index b = 0; b < nb; ++b) umax = std::max(umax, Scalar(abs(w_(fixed_(b)))));
+    for (Eigen::Index r = 0; r < kr; ++r) umax = std::max(umax, Scalar(abs(r_(r))));
+    const Scalar utol = Scalar(tn::guess_sign) * (Scalar(1) + umax);
+    for (Eigen::Index b = 0; b < nb; ++b) {
+      const Eigen::Index i = fixed_(b);
+      if ((fix_(i) == 1 && w_(i) < -utol) || (fix_(i) == -1 && w_(i) > utol)) return false;
+    }
+    for (Eigen::Index r = 0; r < kr; ++r)
+      if ((act_side_(r) == 1 && r_(r) > utol) || (act_side_(r) == -1 && r_(r) < -utol)) return false;
+    // --- KKT holds: write the result ---
+    Scalar obj(0);
+    for (Eigen::Index i = 0; i < n; ++i) {
+      const int st = fix_(i);
+      res.x(i) = x_(i);
+      obj += (Scalar(0.5) * dx_(i) + p.g(i)) * x_(i);
+      res.y_bounds(i) = st == 0 ? Scalar(0) : -w_(i);
+      res.active_bounds(i) = st == 0   ? ActiveSide::inactive
+                             : st == 2 ? ActiveSide::equality
+                                       : (st == 1 ? ActiveSide::lower : ActiveSide::upper);
+    }
+    for (Eigen::Index j = 0; j < m; ++j) {
+      res.y_rows(j) = Scalar(0);
+      res.active_rows(j) = ActiveSide::inactive;
+    }
+    for (Eigen::Index r = 0; r < kr; ++r) {
+      const int st = act_side_(r);
+      res.y_rows(wrow_(r)) = r_(r);
+      res.active_rows(wrow_(r)) = st == 2 ? ActiveSide::equality : (st == 1 ? ActiveSide::lower : ActiveSide::upper);
+    }
+    res.objective = obj;
+    res.iterations = 0;
+    res.status = QpStatus::optimal;
+    return true;
+  }
+
+  /// sum_i a[i s] b[i] with four accumulators
+  static Scalar dot_n(const Scalar* a, const Scalar* b, Eigen::Index len, Eigen::Index sa = 1) {
+    Scalar s0(0), s1(0), s2(0), s3(0);
+    Eigen::Index i = 0;
+    for (; i + 4 <= len; i += 4) {
+      s0 += a[i * sa] * b[i];
+      s1 += a[(i + 1) * sa] * b[i + 1];
+      s2 += a[(i + 2) * sa] * b[i + 2];
+      s3 += a[(i + 3) * sa] * b[i + 3];
+    }
+    for (; i < len; ++i) s0 += a[i * sa] * b[i];
+    return (s0 + s1) + (s2 + s3);
+  }
+
+ private:
+  Scalar feas_tol(Scalar b) const {
+    const Scalar ab = std::abs(b);
+    return tol_ * (Scalar(1) + (ab < Scalar(1e15) ? ab : Scalar(0)));
+  }
+
+  Scalar tol_ = Scalar(1e-9);
+  Eigen::Index n_ = 0, m_ = 0;
+  VecN x_, d_, v_, r_, z_, bw_, e1_, dx_, w_;
+  // state of each variable, free variables, rows of W, Cholesky factor of H_FF,
+  // V = K^{-1} A_WF^T, Schur complement factor
+  Eigen::Matrix<int, N, 1> act_side_, fix_, free_, fixed_, wrow_;
+  MatL Kf_;
+  MatNN V_, S_;
+};
+
+}  // namespace predik::detail

@@ -1,0 +1,109 @@
+#pragma once
+/// \file
+/// The working set of the Gram dual method and its factor: the constraints of W (index,
+/// side, equality flag, multiplier) and the Cholesky factor C C^T = G_W of their Gram
+/// matrix in the metric of H^{-1}, G_ij = n_i^T H^{-1} n_j. Entering a constraint appends
+/// one row of C (O(k^2) with the column of G), leaving one is a Givens downdate of the
+/// rows after it (O(k^2)): the cost follows the number k of active constraints, not n.
+
+#include <Eigen/Core>
+#include <cmath>
+
+namespace predik::detail {
+
+template <class Scalar, int N>
+class GramWorkingSet {
+ public:
+  using VecN = Eigen::Matrix<Scalar, N, 1>;
+  using MatC = Eigen::Matrix<Scalar, N, N, (N == 1) ? Eigen::ColMajor : Eigen::RowMajor>;
+
+  void reserve(Eigen::Index n) {
+    C_.resize(n, n);
+    id_.resize(n);
+    side_.resize(n);
+    eq_.resize(n);
+    lambda.resize(n);
+    k_ = 0;
+  }
+
+  Eigen::Index size() const { return k_; }
+  void clear() { k_ = 0; }
+  int id(Eigen::Index i) const { return id_(i); }
+  int side(Eigen::Index i) const { return side_(i); }
+  bool equality(Eigen::Index i) const { return eq_(i); }
+  Scalar pivot(Eigen::Index i) const { return C_(i, i); }
+  bool contains(Eigen::Index c) const {
+    for (Eigen::Index i = 0; i < k_; ++i)
+      if (id_(i) == c) return true;
+    return false;
+  }
+
+  /// w = C^{-1} g (first k entries); may alias.
+  void forward(const VecN& g, VecN& w) const {
+    for (Eigen::Index i = 0; i < k_; ++i) w(i) = (g(i) - row(i).dot(w.head(i))) / C_(i, i);
+  }
+  /// r = C^{-T} w (first k entries); destroys w.
+  void backward(VecN& w, VecN& r) const {
+    for (Eigen::Index i = k_ - 1; i >= 0; --i) {
+      const Scalar ri = w(i) / C_(i, i);
+      r(i) = ri;
+      w.head(i) -= ri * row(i);
+    }
+  }
+
+  /// Appends constraint c with w = C^{-1} g_Wc and the Schur complement delta > 0 of g_cc.
+  void append(int c, int side, bool eq, const VecN& w, Scalar delta, Scalar lam) {
+    const Eigen::Index k = k_;
+    Scalar* ck = &C_(k, 0);
+    for (Eigen::Index l = 0; l < k; ++l) ck[l] = w(l);
+    C_(k, k) = std::sqrt(delta);
+    id_(k) = c;
+    side_(k) = side;
+    eq_(k) = eq;
+    lambda(k) = lam;
+    k_ = k + 1;
+  }
+
+  /// Removes position j: rows after j move up one (each then has one entry right of its
+  /// diagonal), and Givens rotations of neighbouring columns restore the triangle.
+  void remove(Eigen::Index j) {
+    const Eigen::Index k = k_;
+    for (Eigen::Index r = j; r + 1 < k; ++r) {
+      Scalar* dst = &C_(r, 0);
+      const Scalar* src = &C_(r + 1, 0);
+      for (Eigen::Index l = 0; l <= r + 1; ++l) dst[l] = src[l];
+      id_(r) = id_(r + 1);
+      side_(r) = side_(r + 1);
+      eq_(r) = eq_(r + 1);
+      lambda(r) = lambda(r + 1);
+    }
+    for (Eigen::Index q = j; q + 1 < k; ++q) {
+      const Scalar a = C_(q, q), b = C_(q, q + 1);
+      const Scalar h = std::sqrt(a * a + b * b);
+      const Scalar cs = a / h, sn = b / h;
+      C_(q, q) = h;
+      C_(q, q + 1) = Scalar(0);
+      for (Eigen::Index r = q + 1; r + 1 < k; ++r) {
+        const Scalar t1 = C_(r, q), t2 = C_(r, q + 1);
+        C_(r, q) = cs * t1 + sn * t2;
+        C_(r, q + 1) = -sn * t1 + cs * t2;
+      }
+    }
+    k_ = k - 1;
+  }
+
+  VecN lambda;  ///< multipliers u >= 0 (free on equalities), in the order of W
+
+ private:
+  /// entries left of the diagonal of row i of C (contiguous)
+  Eigen::Map<const Eigen::Matrix<Scalar, Eigen::Dynamic, 1>> row(Eigen::Index i) const {
+    return Eigen::Map<const Eigen::Matrix<Scalar, Eigen::Dynamic, 1>>(&C_(i, 0), i);
+  }
+
+  MatC C_;
+  Eigen::Matrix<int, N, 1> id_, side_;
+  Eigen::Matrix<bool, N, 1> eq_;
+  Eigen::Index k_ = 0;
+};
+
+}  // namespace predik::detail
