@@ -17,6 +17,7 @@
 #include "predik/multibody/urdf.hpp"
 #include "predik/retarget/plots.hpp"
 #include "predik/retarget/resample.hpp"
+#include "predik/retarget/bvh_map.hpp"
 #include "predik/retarget/driver.hpp"
 #include "predik/retarget/target_csv.hpp"
 #include "predik/retarget/valve_demo.hpp"
@@ -75,6 +76,7 @@ void run_valve_demo(const ValveDemoArgs& args) {
 struct RetargetArgs {
   std::string urdf;
   std::string targets;
+  std::string bvh, map;  ///< instead of targets: a BVH motion and its human-to-robot map
   std::string method = "newmark";
   std::string tasks = "pose";
   std::string out = "retarget_out";
@@ -147,7 +149,13 @@ void run_retarget(const RetargetArgs& a) {
   if (!(o.dt > 0)) throw Error("--dt: must be positive");
   o.progress = true;
   const KinematicTree<double> robot = load_urdf_file(a.urdf);
-  const TargetMotion motion = read_target_csv(a.targets);
+  std::optional<BvhTargets> from_bvh;
+  if (!a.bvh.empty()) {
+    from_bvh = read_bvh_targets(a.bvh, a.map, robot);
+    o.frame_tasks = from_bvh->tasks;
+    std::printf("%s", bvh_target_table(*from_bvh).c_str());
+  }
+  const TargetMotion motion = from_bvh ? from_bvh->motion : read_target_csv(a.targets);
   for (const auto& name : motion.frames) {
     bool found = false;
     for (const auto& link : robot.links()) found = found || link.name == name;
@@ -239,8 +247,12 @@ void add_retarget_commands(CLI::App& app) {
       "retarget",
       "Convert a target-motion CSV (hand poses) into joint trajectories of a URDF robot with the predictive IK");
   rt->add_option("--urdf", ra->urdf, "robot description")->required();
-  rt->add_option("--targets", ra->targets, "target-motion CSV (t, then F.px..F.qz per frame F, a link name)")
-      ->required();
+  CLI::Option* targets_option =
+      rt->add_option("--targets", ra->targets, "target-motion CSV (t, then F.px..F.qz per frame F, a link name)");
+  CLI::Option* bvh_option = rt->add_option("--bvh", ra->bvh, "BVH motion instead of --targets (needs --map)");
+  rt->add_option("--map", ra->map, "human-to-robot map for --bvh (JSON, e.g. data/robots/hrp4_upper.map.json)")
+      ->needs(bvh_option);
+  bvh_option->excludes(targets_option);
   rt->add_option("--method", ra->method, "standard | newmark | bspline")->capture_default_str();
   rt->add_option("--tasks", ra->tasks, "position | pose")->capture_default_str();
   rt->add_option("--out", ra->out, "output directory")->capture_default_str();
@@ -261,7 +273,13 @@ void add_retarget_commands(CLI::App& app) {
   rt->add_option("--snapshots", ra->snapshots, "number of posture snapshots")->capture_default_str();
   rt->add_flag("!--no-compare", ra->compare, "do not also run the standard IK for the comparison");
   rt->add_flag("!--no-plots", ra->plots, "do not write or render the figures");
-  rt->callback([ra] { run_retarget(*ra); });
+  rt->callback([ra] {
+    if (ra->targets.empty() && ra->bvh.empty())
+      throw Error("retarget: give --targets CSV, or --bvh FILE --map MAP.json");
+    if (!ra->bvh.empty() && ra->map.empty()) throw Error("--bvh " + ra->bvh + ": needs --map MAP.json");
+    if (!ra->bvh.empty()) ra->targets = ra->bvh;  // names the input in messages and metrics.md
+    run_retarget(*ra);
+  });
 }
 
 }  // namespace predik::cli

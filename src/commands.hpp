@@ -17,5 +17,6 @@ void add_kinematics_command(CLI::App& app);  // src/cmd_kinematics.cpp
 void add_qp_command(CLI::App& app);          // src/cmd_qp.cpp
 void add_planar4_command(CLI::App& app);     // src/cmd_planar4.cpp
 void add_retarget_commands(CLI::App& app);   // src/cmd_retarget.cpp (valve-demo, retarget)
+void add_bvh_commands(CLI::App& app);        // src/cmd_bvh.cpp (bvh-demo, bvh-targets)
 
 }  // namespace predik::cli

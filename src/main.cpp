@@ -10,6 +10,7 @@ int main(int argc, char** argv) {
   predik::cli::add_qp_command(app);
   predik::cli::add_planar4_command(app);
   predik::cli::add_retarget_commands(app);
+  predik::cli::add_bvh_commands(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::Success& e) {

@@ -3,6 +3,6 @@ fmt_dep = dependency('fmt')
 json_dep = dependency('nlohmann_json')
 
 predik_exe = executable('predik',
-  'main.cpp', 'cmd_kinematics.cpp', 'cmd_qp.cpp', 'cmd_planar4.cpp', 'cmd_retarget.cpp',
+  'main.cpp', 'cmd_kinematics.cpp', 'cmd_qp.cpp', 'cmd_planar4.cpp', 'cmd_retarget.cpp', 'cmd_bvh.cpp',
   dependencies: [predik_dep, predik_urdf_dep, predik_nlopt_dep, cli11_dep, fmt_dep, json_dep],
   install: true)

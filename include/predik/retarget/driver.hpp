@@ -84,6 +84,14 @@ struct RetargetOptions {
   double acceleration_limit = std::numeric_limits<double>::infinity();
   double pre_roll = 3.0;  ///< s
   bool progress = false;  ///< percentage on stderr
+  /// Task kind and weight of one target frame (a multiplier of its rows'
+  /// slack weights); frames not listed get `tasks` and weight 1.
+  struct FrameTask {
+    std::string frame;
+    RetargetTasks tasks = RetargetTasks::pose;
+    double weight = 1.0;
+  };
+  std::vector<FrameTask> frame_tasks;
 };
 
 /// The joint trajectory of one run: row k is the state at t[k] (row 0: initial state).
@@ -155,10 +163,14 @@ RetargetIK<Param> make_retarget_ik(const KinematicTree<double>& model, const Res
   for (std::size_t f = 0; f < target_frames.size(); ++f) {
     const ResampledReference ref{&targets, target_frames[f], hold};
     const std::string& frame = targets.frames[target_frames[f]];
-    tasks.emplace_back(frame, TaskKind::position, ref, o.gain, o.slack_weight);
-    if (o.tasks == RetargetTasks::pose)
+    RetargetTasks kind = o.tasks;
+    double weight = 1.0;
+    for (const auto& ft : o.frame_tasks)
+      if (ft.frame == frame) kind = ft.tasks, weight = ft.weight;
+    tasks.emplace_back(frame, TaskKind::position, ref, o.gain, weight * o.slack_weight);
+    if (kind == RetargetTasks::pose)
       tasks.emplace_back(frame, TaskKind::orientation, ref, o.gain,
-                         o.slack_weight * o.orientation_length * o.orientation_length);
+                         weight * o.slack_weight * o.orientation_length * o.orientation_length);
   }
   const Eigen::Index n = model.nv();
   typename RetargetIK<Param>::Settings s;
