@@ -28,6 +28,8 @@ namespace {
 
 /// Highest derivative order of J the command prints.
 constexpr int kMaxCliOrder = kMaxDerivativeOrder;
+/// Largest |value| of --q, --dq, ...: beyond it an angle has no digit left and J^(4) ~ dq^4 could overflow.
+constexpr double kMaxStateValue = 1e6;
 
 struct KinematicsOptions {
   std::string urdf;
@@ -57,12 +59,17 @@ Eigen::VectorXd parse_values(const std::string& text, const char* option, Eigen:
     if (b != e && *b == '+') ++b;
     double x = 0;
     const auto [rest, ec] = std::from_chars(b, e, x);
+    if (token.size() > 40) token = token.substr(0, 40) + "... (" + std::to_string(token.size()) + " characters)";
+    const std::string shown = text.size() > 80 ? text.substr(0, 80) + "..." : text;
     if (token.empty() || ec != std::errc() || rest != e)
       throw Error(std::string(option) + " value " + std::to_string(values.size() + 1) + " '" + token +
-                  "' is not a number (in \"" + text + "\")");
+                  "' is not a number (in \"" + shown + "\")");
     if (!std::isfinite(x))
       throw Error(std::string(option) + " value " + std::to_string(values.size() + 1) + " '" + token +
                   "' is not finite");
+    if (std::abs(x) > kMaxStateValue)
+      throw Error(std::string(option) + " value " + std::to_string(values.size() + 1) + " '" + token +
+                  "' is out of range (|value| <= 1e6)");
     values.push_back(x);
     if (comma == std::string::npos) break;
     start = comma + 1;
@@ -98,6 +105,11 @@ void compute_and_print(const KinematicTree<double>& model, std::size_t frame, co
   for (auto& j : jac) j.setZero(6, model.nv());
   frame_jacobians<K>(model, data, frame, jac);
   const Transform<double>& world_T_frame = frame_placement(model, data, frame);
+  bool finite = world_T_frame.p.allFinite() && world_T_frame.R.allFinite();
+  for (const auto& j : jac) finite = finite && j.allFinite();
+  if (!finite)
+    throw Error("kinematics: the placement or a Jacobian of frame '" + frame_name +
+                "' is not finite (values too large for double)");
 
   nlohmann::json out;
   out["joints"] = model.joint_names();
@@ -152,7 +164,8 @@ void add_kinematics_command(CLI::App& app) {
       "kinematics", "Placement of a frame and its Jacobian with time derivatives, as JSON, for a URDF robot");
   sub->add_option("--urdf", opts->urdf, "URDF file")->required();
   sub->add_option("--frame", opts->frame, "link (frame) name")->required();
-  sub->add_option("--q", opts->values[0], "joint positions v1,v2,... (in the order of \"joints\"; default 0)");
+  sub->add_option("--q", opts->values[0],
+                  "joint positions v1,v2,... (in the order of \"joints\"; default 0; |v| <= 1e6 here and below)");
   sub->add_option("--dq", opts->values[1], "joint velocities (default 0)");
   sub->add_option("--ddq", opts->values[2], "joint accelerations (default 0)");
   sub->add_option("--dddq", opts->values[3], "joint jerks (default 0)");

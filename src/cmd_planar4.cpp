@@ -174,9 +174,13 @@ void run_main(const Args& a) {
       "beta = {:g}, gamma = {:g}, N_B = 5, h = {:g} s, N = 8, dt = {:g} s, {} steps.\n\n",
       a.o.K, a.o.lambda, a.o.w_vel, a.o.w_acc, a.o.beta, a.o.gamma, a.o.h, a.o.dt, a.o.steps);
   md += metrics_header();
+  std::string failures;
   for (Method m : methods) {
     const Run r = run(m, a.o);
     const Metrics mt = metrics(r);
+    if (r.status != QpStatus::optimal)
+      failures += fmt::format("{}{}: {} at step {}", failures.empty() ? "" : "; ", method_name(m), to_string(r.status),
+                              r.failed_step);
     const std::string csv = a.out + "/" + method_name(m) + ".csv";
     write_csv(r, csv);
     plot_method(a.out, m, a.o);
@@ -196,6 +200,8 @@ void run_main(const Args& a) {
       "step time = one ik.step() (kinematics, assembly, solve) on this machine.\n";
   auto f = open_out(a.out + "/metrics.md");
   f << md;
+  f.close();
+  if (!failures.empty()) throw Error("planar4: a solve failed: " + failures + " (outputs written to " + a.out + ")");
 }
 
 /// K x Q_qddot study for every method, the Jacobian-prediction x integration ablation,
@@ -373,19 +379,17 @@ void add_planar4_command(CLI::App& app) {
   sub->add_option("--gamma", args->o.gamma, "Newmark gamma, default 11/12");
   sub->callback([args] {
     const Args& a = *args;
-    auto positive = [](double v, const char* name) {
-      if (!(v > 0) || !std::isfinite(v))
-        throw Error(fmt::format("planar4: {} must be a positive number, got {:g}", name, v));
+    // stated ranges: wide enough for any study, narrow enough that the QPs stay representable
+    auto in_range = [](double v, const char* name, double lo, double hi, bool open_lo) {
+      if (!(open_lo ? v > lo : v >= lo) || !(v <= hi))
+        throw Error(fmt::format("planar4: {} {:g}: must be in {}{:g}, {:g}]", name, v, open_lo ? "(" : "[", lo, hi));
     };
-    auto nonneg = [](double v, const char* name) {
-      if (!(v >= 0) || !std::isfinite(v)) throw Error(fmt::format("planar4: {} must be >= 0, got {:g}", name, v));
-    };
-    positive(a.o.lambda, "--lambda");
-    nonneg(a.o.K, "--K");
-    nonneg(a.o.w_vel, "--w-vel");
-    nonneg(a.o.w_acc, "--w-acc");
-    nonneg(a.o.beta, "--beta");
-    positive(a.o.gamma, "--gamma");
+    in_range(a.o.lambda, "--lambda", 0, 1e9, true);
+    in_range(a.o.K, "--K", 0, 1e4, false);
+    in_range(a.o.w_vel, "--w-vel", 0, 1e6, false);
+    in_range(a.o.w_acc, "--w-acc", 0, 1e6, false);
+    in_range(a.o.beta, "--beta", 0, 10, false);
+    in_range(a.o.gamma, "--gamma", 0, 10, true);
     if (!a.study.empty()) {
       run_study(a);
       if (a.method.empty() && !a.all) return;

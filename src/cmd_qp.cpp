@@ -1,6 +1,7 @@
 // `predik qp FILE.json [--solver active-set|slsqp]`: solves one QP of the JSON
 // format of io/qp_json.hpp and prints one JSON object on stdout:
 //   {"status", "objective" (including r), "x", "iterations", "solve_time_us", ...}
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -10,6 +11,7 @@
 #include "commands.hpp"
 #include "predik/io/qp_json.hpp"
 #include "predik/qp/active_set.hpp"
+#include "predik/qp/validate.hpp"
 #if defined(PREDIK_HAS_NLOPT) && PREDIK_HAS_NLOPT
 #include "predik/qp/nlopt_slsqp.hpp"
 #endif
@@ -20,10 +22,12 @@ namespace {
 struct QpOptions {
   std::string file;
   std::string solver = "active-set";
+  int max_iterations = 0;  ///< 0: 1000 + 10 (n + m)
 };
 
 template <class Solver>
-nlohmann::json run_solver(Solver& solver, const QpJsonFile& f) {
+nlohmann::json run_solver(Solver& solver, const QpJsonFile& f, int max_iterations) {
+  solver.settings().max_iterations = max_iterations;
   QpResult<double> result;
   const auto t0 = std::chrono::steady_clock::now();
   const QpStatus st = solver.solve(f.problem, result);
@@ -55,14 +59,21 @@ void run_qp(const QpOptions& o) {
   } catch (const std::exception& e) {
     throw Error(std::string("qp: ") + e.what());
   }
+  // the solvers are for convex QPs: refuse the rest with the reason, before solving
+  const std::string defect = qp_problem_defect(f.problem);
+  if (!defect.empty()) throw Error("qp: " + o.file + ": invalid problem: " + defect);
+  if (o.max_iterations < 0) throw Error("qp: --max-iterations " + std::to_string(o.max_iterations) + ": must be >= 0");
+  const long long automatic = 1000 + 10 * (static_cast<long long>(f.problem.num_variables()) + f.problem.num_rows());
+  const int max_iterations =
+      o.max_iterations > 0 ? o.max_iterations : static_cast<int>(std::min<long long>(automatic, 1000000000));
   nlohmann::json out;
   if (o.solver == "active-set") {
     ActiveSetSolver<double> solver(f.problem.num_variables(), f.problem.num_rows());
-    out = run_solver(solver, f);
+    out = run_solver(solver, f, max_iterations);
   } else if (o.solver == "slsqp") {
 #if defined(PREDIK_HAS_NLOPT) && PREDIK_HAS_NLOPT
     NloptSlsqpSolver<double> solver;
-    out = run_solver(solver, f);
+    out = run_solver(solver, f, max_iterations);
 #else
     throw Error("qp: --solver slsqp: this predik was built without NLopt");
 #endif
@@ -72,6 +83,11 @@ void run_qp(const QpOptions& o) {
   out["solver"] = o.solver;
   if (!f.name.empty()) out["name"] = f.name;
   std::printf("%s\n", out.dump().c_str());
+  std::fflush(stdout);
+  if (out["status"] != "optimal")
+    throw Error("qp: " + o.file + ": the " + o.solver + " solver stopped with status " +
+                out["status"].get<std::string>() + " after " + out["iterations"].dump() + " iterations (of at most " +
+                std::to_string(max_iterations) + ")");
 }
 
 }  // namespace
@@ -82,6 +98,8 @@ void add_qp_command(CLI::App& app) {
   sub->add_option("file", opts->file, "QP file (JSON, format of docs/qp.md)")->required();
   sub->add_option("--solver", opts->solver, "active-set (default) or slsqp")
       ->check(CLI::IsMember({"active-set", "slsqp"}));
+  sub->add_option("--max-iterations", opts->max_iterations,
+                  "working-set changes (active set) or SQP iterations; default 1000 + 10 (n + m)");
   sub->callback([opts] { run_qp(*opts); });
 }
 

@@ -43,14 +43,34 @@ double parse_number(const std::string& option, const std::string& text) {
   if (first != last && *first == '+') ++first;
   const auto [ptr, ec] = std::from_chars(first, last, value);
   if (text.empty() || ec != std::errc() || ptr != last || !std::isfinite(value))
-    throw Error(option + ": '" + text + "' is not a finite number");
+    throw Error(option + ": '" + detail::csv_excerpt(text) + "' is not a finite number");
   return value;
+}
+
+/// Throws naming `option` unless lo <= value <= hi (so NaN fails too).
+void require_range(const char* option, double value, double lo, double hi, const char* what = "") {
+  if (!(value >= lo && value <= hi)) {
+    std::ostringstream s;
+    s << option << " " << value << ": must be in [" << lo << ", " << hi << "]" << what;
+    throw Error(s.str());
+  }
+}
+
+/// An output directory: created if missing; an existing file of that name is an error naming `option`.
+void make_output_dir(const char* option, const std::string& dir) {
+  std::error_code ec;
+  if (std::filesystem::exists(dir, ec) && !std::filesystem::is_directory(dir, ec))
+    throw Error(std::string(option) + " '" + dir + "': exists and is not a directory");
+  std::filesystem::create_directories(dir, ec);
+  if (ec || !std::filesystem::is_directory(dir))
+    throw Error(std::string(option) + " '" + dir + "': cannot create the directory (" + ec.message() + ")");
 }
 
 struct ValveDemoArgs {
   std::string out;
   std::string frames = "l_hand,r_hand";
   std::string center;
+  double max_samples = 1e6;
   ValveDemoOptions options;
 };
 
@@ -66,7 +86,22 @@ void run_valve_demo(const ValveDemoArgs& args) {
     if (xyz.size() != 3) throw Error("--center: expected X,Y,Z (metres), got '" + args.center + "'");
     for (int i = 0; i < 3; ++i) o.center[i] = parse_number("--center", xyz[static_cast<std::size_t>(i)]);
   }
-  const TargetMotion motion = valve_demo(o);
+  require_range("--amplitude", o.amplitude_deg, -1e6, 1e6, " deg");
+  require_range("--cycles", o.cycles, 0, 1e6);
+  require_range("--rate", o.rate, 1e-6, 1e9, " Hz");
+  require_range("--duration", o.duration, 1e-9, 1e9, " s");
+  if (!(o.duration * o.rate + 1 <= args.max_samples)) {
+    std::ostringstream s;
+    s << "--duration " << o.duration << " s at --rate " << o.rate << " Hz: " << o.duration * o.rate + 1
+      << " samples, more than --max-samples " << args.max_samples;
+    throw Error(s.str());
+  }
+  TargetMotion motion;
+  try {
+    motion = valve_demo(o);
+  } catch (const std::invalid_argument& e) {
+    throw Error(e.what());
+  }
   write_target_csv(args.out, motion);
   std::fprintf(stderr, "predik valve-demo: %zu samples of %s and %s at %g Hz over %g s written to %s\n",
                motion.sample_count(), o.left_frame.c_str(), o.right_frame.c_str(), o.rate, o.duration,
@@ -81,6 +116,7 @@ struct RetargetArgs {
   std::string tasks = "pose";
   std::string out = "retarget_out";
   int snapshots = 5;
+  double max_steps = 1e5;
   bool compare = true;
   bool plots = true;
   RetargetOptions options;
@@ -138,6 +174,21 @@ void write_snapshots(const KinematicTree<double>& robot, const RetargetResult& r
     std::fprintf(stderr, "predik retarget: warning: gnuplot failed or is missing; script left in %s\n", script.c_str());
 }
 
+/// What went wrong in a run, as a phrase ("newmark: 12 of 2400 IK steps failed (first: infeasible)"), or "".
+std::string run_failures(const RetargetResult& r) {
+  std::ostringstream s;
+  const std::size_t steps = r.t.empty() ? 0 : r.t.size() - 1;
+  if (r.failed_steps > 0) {
+    s << to_string(r.method) << ": " << r.failed_steps << " of " << steps << " IK steps failed";
+    if (r.first_failure) s << " (first: " << to_string(*r.first_failure) << ")";
+  }
+  const bool finite = r.q.allFinite() && r.dq.allFinite() && r.ddq.allFinite() && r.position_error.allFinite() &&
+                      r.rotation_error.allFinite();
+  if (!finite)
+    s << (r.failed_steps > 0 ? ", and " : "") << to_string(r.method) << ": non-finite joint values or errors";
+  return s.str();
+}
+
 void run_retarget(const RetargetArgs& a) {
   RetargetOptions o = a.options;
   try {
@@ -147,8 +198,29 @@ void run_retarget(const RetargetArgs& a) {
     throw Error(std::string("--method/--tasks: ") + e.what());
   }
   if (!(o.dt > 0)) throw Error("--dt: must be positive");
+  require_range("--dt", o.dt, 1e-6, 1.0, " s");
+  require_range("--gain", o.gain, 0, 1e6, " 1/s");
+  require_range("--slack-weight", o.slack_weight, 1e-12, 1e12);
+  require_range("--orientation-length", o.orientation_length, 0, 1e3, " m");
+  require_range("--vel-weight", o.velocity_weight, 0, 1e12);
+  require_range("--acc-weight", o.acceleration_weight, 0, 1e12);
+  require_range("--posture-weight", o.posture_weight, 0, 1e12);
+  if (!(o.acceleration_limit > 0)) throw Error("--acc-limit: must be positive (inf: no limit)");
+  require_range("--pre-roll", o.pre_roll, 0, 1e6, " s");
+  require_range("--max-steps", a.max_steps, 1, 1e12);
+  if (o.method == RetargetMethod::bspline && !(o.knot_spacing >= 4 * o.dt && o.knot_spacing <= 1e3)) {
+    std::ostringstream s;
+    s << "--knot-spacing " << o.knot_spacing << ": must be in [4 dt, 1000] s = [" << 4 * o.dt
+      << ", 1000] s (the B-spline's 8 predicted steps of dt = " << o.dt << " s must fit in its 2 knot spans)";
+    throw Error(s.str());
+  }
+  if (a.snapshots < 1)
+    throw Error("--snapshots " + std::to_string(a.snapshots) + ": must be at least 1 (--no-plots skips the figures)");
   o.progress = true;
   const KinematicTree<double> robot = load_urdf_file(a.urdf);
+  if (robot.nv() == 0)
+    throw Error(a.urdf + ": the robot has no moving joint (all " + std::to_string(robot.joints().size()) +
+                " joints are fixed), nothing to retarget");
   std::optional<BvhTargets> from_bvh;
   if (!a.bvh.empty()) {
     from_bvh = read_bvh_targets(a.bvh, a.map, robot);
@@ -161,8 +233,27 @@ void run_retarget(const RetargetArgs& a) {
     for (const auto& link : robot.links()) found = found || link.name == name;
     if (!found) throw Error(a.targets + ": target frame '" + name + "' is not a link of the robot in " + a.urdf);
   }
+  const double span = motion.t.back() - motion.t.front();
+  const double run_steps = std::ceil(o.pre_roll / o.dt) + std::floor(span / o.dt);
+  if (!(run_steps <= a.max_steps)) {
+    std::ostringstream s;
+    s << a.targets << ": " << span << " s of motion";
+    if (o.pre_roll > 0) s << " and a " << o.pre_roll << " s pre-roll";
+    s << " at --dt " << o.dt << " s make " << run_steps << " IK steps per run, more than --max-steps " << a.max_steps;
+    throw Error(s.str());
+  }
+  if (!(span / o.dt >= 1)) {
+    std::ostringstream s;
+    s << "--dt " << o.dt << " s is longer than the target motion in " << a.targets << " (" << span << " s)";
+    throw Error(s.str());
+  }
+  if (a.plots && !(a.snapshots <= std::floor(span / o.dt) + 1)) {
+    std::ostringstream s;
+    s << "--snapshots " << a.snapshots << ": more than the " << std::floor(span / o.dt) + 1 << " instants of the run";
+    throw Error(s.str());
+  }
+  make_output_dir("--out", a.out);
   const ResampledMotion targets = resample(motion, o.dt);
-  std::filesystem::create_directories(a.out);
 
   const RetargetResult main_run = retarget(robot, targets, o);
   const RetargetMetrics main_metrics = compute_metrics(main_run, o.dt);
@@ -170,11 +261,14 @@ void run_retarget(const RetargetArgs& a) {
   write_errors_csv(a.out + "/errors.csv", main_run);
   std::vector<VelocityPanel> panels;
   std::optional<RetargetMetrics> standard_metrics;
+  std::string failures = run_failures(main_run);
   if (a.compare && o.method != RetargetMethod::standard) {
     RetargetOptions so = o;
     so.method = RetargetMethod::standard;
     const RetargetResult standard = retarget(robot, targets, so);
     standard_metrics = compute_metrics(standard, o.dt);
+    const std::string f = run_failures(standard);
+    if (!f.empty()) failures += (failures.empty() ? "" : "; ") + f;
     write_joints_csv(a.out + "/joints_standard.csv", standard);
     panels.push_back({a.out + "/joints_standard.csv", "standard IK"});
   }
@@ -219,6 +313,7 @@ void run_retarget(const RetargetArgs& a) {
               main_metrics.acceleration_peak_time);
   if (main_metrics.limit_violations() != 0)
     std::fprintf(stderr, "predik retarget: warning: %d limit violations\n", main_metrics.limit_violations());
+  if (!failures.empty()) throw Error("retarget: " + failures + " (outputs written to " + a.out + ")");
 }
 
 }  // namespace
@@ -240,6 +335,8 @@ void add_retarget_commands(CLI::App& app) {
   demo->add_option("--noise-rot", args->options.noise_rot_deg, "rotation noise std per axis, deg")
       ->capture_default_str();
   demo->add_option("--seed", args->options.seed, "random seed (std::mt19937_64)")->capture_default_str();
+  demo->add_option("--max-samples", args->max_samples, "most samples to write, a guard against typos")
+      ->capture_default_str();
   demo->callback([args] { run_valve_demo(*args); });
 
   auto ra = std::make_shared<RetargetArgs>();
@@ -270,7 +367,10 @@ void add_retarget_commands(CLI::App& app) {
   rt->add_option("--knot-spacing", ra->options.knot_spacing, "B-spline h, s")->capture_default_str();
   rt->add_option("--pre-roll", ra->options.pre_roll, "s of standard IK onto the first target before t0")
       ->capture_default_str();
-  rt->add_option("--snapshots", ra->snapshots, "number of posture snapshots")->capture_default_str();
+  rt->add_option("--snapshots", ra->snapshots, "number of posture snapshots (at most one per IK step)")
+      ->capture_default_str();
+  rt->add_option("--max-steps", ra->max_steps, "most IK steps of one run (pre-roll and motion), a guard against typos")
+      ->capture_default_str();
   rt->add_flag("!--no-compare", ra->compare, "do not also run the standard IK for the comparison");
   rt->add_flag("!--no-plots", ra->plots, "do not write or render the figures");
   rt->callback([ra] {

@@ -1,5 +1,7 @@
 #include <cstdio>
 #include <exception>
+#include <new>
+#include <string>
 
 #include "commands.hpp"
 
@@ -19,8 +21,16 @@ int main(int argc, char** argv) {
     // Bad command line: one line naming the problem, like every other error.
     std::fprintf(stderr, "predik: error: %s (see 'predik --help')\n", e.what());
     return 1;
+  } catch (const std::bad_alloc&) {
+    std::fprintf(stderr, "predik: error: out of memory (an input or an option asks for more than this machine has)\n");
+    return 1;
   } catch (const std::exception& e) {
-    std::fprintf(stderr, "predik: error: %s\n", e.what());
+    // one line, of bounded length, whatever the message quotes
+    std::string what = e.what();
+    for (char& c : what)
+      if (c == '\n' || c == '\r') c = ' ';
+    if (what.size() > 600) what = what.substr(0, 600) + "... (message cut)";
+    std::fprintf(stderr, "predik: error: %s\n", what.c_str());
     return 1;
   }
   return 0;

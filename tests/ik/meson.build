@@ -30,3 +30,18 @@ test('ik_noalloc',
     include_directories: ik_src_inc,
     link_with: test_main, dependencies: test_deps, cpp_args: test_args),
   suite: 'ik', timeout: 300)
+
+# `predik planar4`: an option out of its stated range is one 'predik: error:' line naming it (exit 1)
+if get_option('cli') and is_variable('check_cli_kinematics')
+  p4out = meson.current_build_dir() / 'planar4_hostile'
+  p4_bad = {
+    'K': ['--K 1e+300: must be in [0, 10000]', ['--K', '1e300']],
+    'lambda': ['--lambda 1e+308: must be in (0, 1e+09]', ['--lambda', '1e308']],
+    'w_acc': ['--w-acc 1e+308: must be in [0, 1e+06]', ['--w-acc', '1e308']],
+    'gamma': ['--gamma 1e+308: must be in (0, 10]', ['--gamma', '1e308']],
+  }
+  foreach name, spec : p4_bad
+    test('planar4_cli_bad_' + name, check_cli_kinematics, suite: 'ik',
+      args: ['--expect-error', spec[0], predik_exe, 'planar4', '--method', 'newmark', '--out', p4out] + spec[1])
+  endforeach
+endif

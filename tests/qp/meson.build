@@ -42,3 +42,28 @@ endif
 test_qp_ik_families = executable('test_qp_ik_families', 'test_qp_ik_families.cpp',
   link_with: test_main, dependencies: test_deps, cpp_args: test_args)
 test('qp_ik_families', test_qp_ik_families, suite: 'qp', timeout: 300)
+
+# the QP validation (qp/validate.hpp) and the JSON reader on hostile files
+test_qp_validate = executable('test_qp_validate', 'test_qp_validate.cpp',
+  link_with: test_main, dependencies: test_deps + [qp_json_dep], cpp_args: test_args)
+test('qp_validate', test_qp_validate, suite: 'qp')
+# `predik qp` says why a problem is refused (one 'predik: error:' line, exit 1), for either solver
+if get_option('cli') and is_variable('check_cli_kinematics')
+  qp_bad_dir = meson.current_source_dir() / 'data'
+  qp_cli_bad = {
+    'nonsymmetric': ['nonsymmetric.json: invalid problem: H is not symmetric: H[0][1] = 1 but H[1][0] = 2', [qp_bad_dir / 'nonsymmetric.json']],
+    'nonconvex': ['nonconvex.json: invalid problem: H is not positive semi-definite (the QP is not convex): its smallest eigenvalue is -1', [qp_bad_dir / 'nonconvex.json']],
+    'nonconvex_slsqp': ['H is not positive semi-definite', [qp_bad_dir / 'nonconvex.json', '--solver', 'slsqp']],
+    'empty_row': ['empty_row.json: row 0: l = 2', [qp_bad_dir / 'empty_row.json']],
+    'overflow': ['overflow.json: invalid JSON at P[0][1]: number overflow parsing \'1e999\'', [qp_bad_dir / 'overflow.json']],
+    'directory': ['is a directory', [qp_bad_dir]],
+  }
+  foreach name, spec : qp_cli_bad
+    test('qp_cli_bad_' + name, check_cli_kinematics, args: ['--expect-error', spec[0], predik_exe, 'qp'] + spec[1], suite: 'qp')
+  endforeach
+endif
+if get_option('cli')
+  # a solve that stops short of optimal prints its JSON and exits 1 with one line saying so
+  test('qp_cli_not_optimal', predik_exe, args: ['qp', mm_dir / 'HS118.json', '--max-iterations', '3'],
+    should_fail: true, suite: 'qp')
+endif

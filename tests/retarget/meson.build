@@ -29,3 +29,48 @@ if get_option('cli') and urdfdom_dep.found()
   test('valve_demo_cli_bad_center', predik_exe, suite: 'retarget', should_fail: true,
     args: ['valve-demo', '--out', meson.current_build_dir() / 'bad.csv', '--center', '1,2'])
 endif
+
+# hostile input: the readers, the valve demo, the driver and the metrics
+if urdfdom_dep.found()
+  test_retarget_hostile = executable('test_retarget_hostile', 'test_hostile_input.cpp',
+    link_with: test_main, dependencies: [test_deps, predik_urdf_dep], cpp_args: test_args)
+  test('retarget_hostile', test_retarget_hostile, suite: 'retarget')
+endif
+# each refused before any work, with one 'predik: error:' line naming the option or file (exit 1)
+if get_option('cli') and is_variable('check_cli_kinematics')
+  rdata = meson.current_source_dir() / 'data'
+  tiny_csv = rdata / 'tiny.csv'
+  rout = meson.current_build_dir() / 'cli_hostile'
+  rt_bad = {
+    'zero_dof': ['fixed_only.urdf: the robot has no moving joint', ['--urdf', rdata / 'fixed_only.urdf', '--targets', rdata / 'unknown_frame.csv']],
+    'pre_roll': ['--pre-roll 1e+300: must be in [0, 1e+06] s', ['--urdf', hrp4_urdf, '--targets', tiny_csv, '--pre-roll', '1e300']],
+    'long_span': ['long_span.csv: 10000 s of motion and a 3 s pre-roll at --dt 0.005 s make 2.0006e+06 IK steps per run, more than --max-steps 100000', ['--urdf', hrp4_urdf, '--targets', rdata / 'long_span.csv']],
+    'tiny_dt': ['--dt 1e-09: must be in [1e-06, 1] s', ['--urdf', hrp4_urdf, '--targets', tiny_csv, '--dt', '1e-9']],
+    'snapshots_0': ['--snapshots 0: must be at least 1', ['--urdf', hrp4_urdf, '--targets', tiny_csv, '--snapshots', '0']],
+    'snapshots_many': ['--snapshots 1000000: more than the 5 instants of the run', ['--urdf', hrp4_urdf, '--targets', tiny_csv, '--snapshots', '1000000']],
+    'knot_spacing': ['--knot-spacing 1e-09: must be in [4 dt, 1000] s', ['--urdf', hrp4_urdf, '--targets', tiny_csv, '--method', 'bspline', '--knot-spacing', '1e-9']],
+    'vel_weight': ['--vel-weight -1: must be in [0, 1e+12]', ['--urdf', hrp4_urdf, '--targets', tiny_csv, '--vel-weight=-1']],
+    'acc_weight': ['--acc-weight -1: must be in [0, 1e+12]', ['--urdf', hrp4_urdf, '--targets', tiny_csv, '--acc-weight=-1']],
+    'posture_weight': ['--posture-weight -1: must be in [0, 1e+12]', ['--urdf', hrp4_urdf, '--targets', tiny_csv, '--posture-weight=-1']],
+    'gain': ['--gain 1e+300: must be in [0, 1e+06] 1/s', ['--urdf', hrp4_urdf, '--targets', tiny_csv, '--gain', '1e300']],
+    'huge_quaternion': ['huge_quaternion.csv:3: frame \'l_hand\': quaternion norm inf is too large', ['--urdf', hrp4_urdf, '--targets', rdata / 'huge_quaternion.csv']],
+    'huge_position': ['huge_position.csv:3: column 3 (\'l_hand.py\'): position 1e+300 m is out of range', ['--urdf', hrp4_urdf, '--targets', rdata / 'huge_position.csv']],
+    'targets_directory': ['it is a directory', ['--urdf', hrp4_urdf, '--targets', rdata]],
+  }
+  foreach name, spec : rt_bad
+    test('retarget_cli_bad_' + name, check_cli_kinematics, suite: 'retarget',
+      args: ['--expect-error', spec[0], predik_exe, 'retarget', '--out', rout] + spec[1])
+  endforeach
+  test('retarget_cli_bad_out_is_file', check_cli_kinematics, suite: 'retarget',
+    args: ['--expect-error', '--out \'' + tiny_csv + '\': exists and is not a directory', predik_exe, 'retarget',
+           '--urdf', hrp4_urdf, '--targets', tiny_csv, '--out', tiny_csv])
+  vd_bad = {
+    'amplitude_nan': ['--amplitude nan: must be in', ['--amplitude', 'nan']],
+    'cycles_inf': ['--cycles inf: must be in', ['--cycles', 'inf']],
+    'duration': ['--duration 1e+06 s at --rate 100 Hz: 1e+08 samples, more than --max-samples 1e+06', ['--duration', '1e6']],
+  }
+  foreach name, spec : vd_bad
+    test('valve_demo_cli_bad_' + name, check_cli_kinematics, suite: 'retarget',
+      args: ['--expect-error', spec[0], predik_exe, 'valve-demo', '--out', meson.current_build_dir() / 'vd_bad.csv'] + spec[1])
+  endforeach
+endif

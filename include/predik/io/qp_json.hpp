@@ -12,10 +12,13 @@
 /// reader can turn them into QpProblem::lb / ub (`rows_to_bounds`) or keep them.
 /// The writer emits bounds as identity rows of A, so a QpProblem round-trips.
 ///
-/// Malformed input throws std::runtime_error naming the source and the key/index.
-/// Needs nlohmann-json.
+/// Malformed input throws std::runtime_error naming the source and the key/index
+/// (also for a JSON syntax error or a number that overflows a double, e.g.
+/// "f.json: P[0][1]: number overflow parsing '1e999'"); echoed values are cut to
+/// a few dozen characters. Needs nlohmann-json.
 
 #include <cmath>
+#include <filesystem>
 #include <fstream>
 #include <limits>
 #include <nlohmann/json.hpp>
@@ -45,6 +48,62 @@ namespace detail {
   throw std::runtime_error(source + ": " + what);
 }
 
+/// `text` cut to `max` characters (with the full length said) for an error message.
+inline std::string qp_json_excerpt(const std::string& text, std::size_t max = 60) {
+  if (text.size() <= max) return text;
+  return text.substr(0, max) + "... (" + std::to_string(text.size()) + " characters)";
+}
+
+/// Where the parser is in the document ("P[2][0]", "name"), kept up to date by
+/// the parser callback so that a syntax error or an overflow can name its key.
+class QpJsonPath {
+ public:
+  bool on_event(nlohmann::json::parse_event_t event, const nlohmann::json& parsed) {
+    using E = nlohmann::json::parse_event_t;
+    switch (event) {
+      case E::object_start:
+        stack_.push_back({false, {}, 0});
+        break;
+      case E::array_start:
+        stack_.push_back({true, {}, 0});
+        break;
+      case E::key:
+        if (!stack_.empty() && parsed.is_string()) stack_.back().key = parsed.get<std::string>();
+        break;
+      case E::object_end:
+      case E::array_end:
+        if (!stack_.empty()) stack_.pop_back();
+        element_done();
+        break;
+      case E::value:
+        element_done();
+        break;
+    }
+    return true;
+  }
+  std::string str() const {
+    std::string out;
+    for (const auto& f : stack_) {
+      if (f.array)
+        out += "[" + std::to_string(f.index) + "]";
+      else if (!f.key.empty())
+        out += (out.empty() ? "" : ".") + qp_json_excerpt(f.key, 40);
+    }
+    return out;
+  }
+
+ private:
+  struct Frame {
+    bool array;
+    std::string key;
+    std::size_t index;
+  };
+  void element_done() {
+    if (!stack_.empty() && stack_.back().array) ++stack_.back().index;
+  }
+  std::vector<Frame> stack_;
+};
+
 inline double qp_json_number(const nlohmann::json& v, const std::string& source, const std::string& where,
                              bool allow_null) {
   const double inf = std::numeric_limits<double>::infinity();
@@ -52,7 +111,7 @@ inline double qp_json_number(const nlohmann::json& v, const std::string& source,
     if (allow_null) return std::numeric_limits<double>::quiet_NaN();  // caller maps to +-inf
     qp_json_error(source, where + ": null is not allowed here");
   }
-  if (!v.is_number()) qp_json_error(source, where + ": expected a number, got " + v.dump());
+  if (!v.is_number()) qp_json_error(source, where + ": expected a number, got " + qp_json_excerpt(v.dump()));
   const double x = v.get<double>();
   if (std::isnan(x)) qp_json_error(source, where + ": NaN");
   if (x >= 1e20) return inf;
@@ -76,6 +135,7 @@ inline const nlohmann::json& qp_json_array(const nlohmann::json& j, const char* 
 /// Parses a QP from a JSON value; `source` names it in error messages.
 inline QpJsonFile parse_qp_json(const nlohmann::json& j, const std::string& source, bool rows_to_bounds = true) {
   using detail::qp_json_error;
+  using detail::qp_json_excerpt;
   using detail::qp_json_number;
   const double inf = std::numeric_limits<double>::infinity();
   if (!j.is_object()) qp_json_error(source, "expected a JSON object at the top level");
@@ -83,12 +143,14 @@ inline QpJsonFile parse_qp_json(const nlohmann::json& j, const std::string& sour
   const auto& q = detail::qp_json_array(j, "q", source, 0, false);
   const std::size_t n = q.size();
   if (j.contains("n") && j.at("n").is_number_integer() && j.at("n").get<long long>() != (long long)n)
-    qp_json_error(source, "key 'n' = " + j.at("n").dump() + " but 'q' has " + std::to_string(n) + " entries");
+    qp_json_error(source,
+                  "key 'n' = " + qp_json_excerpt(j.at("n").dump()) + " but 'q' has " + std::to_string(n) + " entries");
   const auto& P = detail::qp_json_array(j, "P", source, n, true);
   const auto& A = j.contains("A") ? detail::qp_json_array(j, "A", source, 0, false) : nlohmann::json::array();
   const std::size_t m = A.size();
   if (j.contains("m") && j.at("m").is_number_integer() && j.at("m").get<long long>() != (long long)m)
-    qp_json_error(source, "key 'm' = " + j.at("m").dump() + " but 'A' has " + std::to_string(m) + " rows");
+    qp_json_error(source,
+                  "key 'm' = " + qp_json_excerpt(j.at("m").dump()) + " but 'A' has " + std::to_string(m) + " rows");
   const nlohmann::json empty = nlohmann::json::array();
   const auto& l = m > 0 || j.contains("l") ? detail::qp_json_array(j, "l", source, m, true) : empty;
   const auto& u = m > 0 || j.contains("u") ? detail::qp_json_array(j, "u", source, m, true) : empty;
@@ -184,17 +246,40 @@ inline QpJsonFile parse_qp_json(const nlohmann::json& j, const std::string& sour
   return f;
 }
 
-/// Reads a QP JSON file; throws std::runtime_error naming `path` and the fault.
-inline QpJsonFile read_qp_json(const std::string& path, bool rows_to_bounds = true) {
-  std::ifstream in(path);
-  if (!in) throw std::runtime_error(path + ": cannot open file");
+/// Parses a QP from JSON text; `source` names it in error messages (syntax
+/// errors and overflowing numbers name the key being read).
+inline QpJsonFile parse_qp_json_text(const std::string& text, const std::string& source, bool rows_to_bounds = true) {
+  detail::QpJsonPath path;
   nlohmann::json j;
   try {
-    in >> j;
-  } catch (const nlohmann::json::parse_error& e) {
-    throw std::runtime_error(path + ": invalid JSON (" + std::string(e.what()) + ")");
+    j = nlohmann::json::parse(text, [&path](int, nlohmann::json::parse_event_t event, nlohmann::json& parsed) {
+      return path.on_event(event, parsed);
+    });
+  } catch (const nlohmann::json::exception& e) {
+    std::string what = e.what();
+    const std::size_t tag = what.find("] ");
+    if (what.rfind("[json.exception.", 0) == 0 && tag != std::string::npos) what = what.substr(tag + 2);
+    const std::string at = path.str();
+    throw std::runtime_error(source + ": invalid JSON" + (at.empty() ? std::string() : " at " + at) + ": " +
+                             detail::qp_json_excerpt(what, 160));
   }
-  return parse_qp_json(j, path, rows_to_bounds);
+  return parse_qp_json(j, source, rows_to_bounds);
+}
+
+/// Reads a QP JSON file; throws std::runtime_error naming `path` and the fault.
+inline QpJsonFile read_qp_json(const std::string& path, bool rows_to_bounds = true) {
+  std::error_code ec;
+  if (std::filesystem::is_directory(path, ec)) throw std::runtime_error(path + ": is a directory, not a QP file");
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw std::runtime_error(path + ": cannot open file");
+  std::ostringstream text;
+  try {
+    text << in.rdbuf();
+  } catch (const std::exception&) {
+    throw std::runtime_error(path + ": cannot read the file");
+  }
+  if (in.bad()) throw std::runtime_error(path + ": cannot read the file");
+  return parse_qp_json_text(text.str(), path, rows_to_bounds);
 }
 
 /// The JSON of a problem (any sizes); bounds become identity rows of A after

@@ -15,8 +15,10 @@
 /// `q = multiplier * q_master + offset` and owns no coordinate; a fixed joint
 /// owns none either.
 
+#include <algorithm>
 #include <cmath>
 #include <cstddef>
+#include <functional>
 #include <limits>
 #include <optional>
 #include <span>
@@ -92,8 +94,8 @@ class KinematicTree {
   /// Adds a link; the first one is the root. Returns its index.
   std::size_t add_link(std::string name) {
     finalized_ = false;
-    for (const auto& l : links_)
-      if (l.name == name) throw std::invalid_argument("duplicate link name '" + name + "'");
+    if (link_index_.find(name) != link_index_.end()) throw std::invalid_argument("duplicate link name '" + name + "'");
+    link_index_.emplace(name, links_.size());
     links_.push_back(TreeLink<Scalar>{std::move(name), -1});
     return links_.size() - 1;
   }
@@ -105,8 +107,7 @@ class KinematicTree {
     using std::sqrt;
     const std::string& n = joint.name;
     auto fail = [&](const std::string& why) { throw std::invalid_argument("joint '" + n + "': " + why); };
-    for (const auto& j : joints_)
-      if (j.name == n) fail("duplicate joint name");
+    if (joint_index_.find(n) != joint_index_.end()) fail("duplicate joint name");
     if (joint.parent_link >= links_.size())
       fail("parent link index " + std::to_string(joint.parent_link) + " does not exist");
     if (joint.child_link >= links_.size())
@@ -124,6 +125,11 @@ class KinematicTree {
         if (!finite(joint.placement.R(i, k))) fail("non-finite placement");
     }
     if (joint.type != JointType::fixed) {
+      if constexpr (std::is_arithmetic_v<Scalar>) {
+        // scale first, so that an axis such as (1e200, 1e200, 1e200) does not overflow its norm
+        const Scalar largest = joint.axis.cwiseAbs().maxCoeff();
+        if (largest > Scalar(1)) joint.axis /= largest;
+      }
       const Scalar norm = sqrt(joint.axis.squaredNorm());
       if (!(as_double(norm) > 1e-12)) fail("zero axis");
       joint.axis /= norm;
@@ -131,6 +137,7 @@ class KinematicTree {
     joint.coordinate = -1;
     const std::size_t index = joints_.size();
     links_[joint.child_link].parent_joint = static_cast<int>(index);
+    joint_index_.emplace(joint.name, index);
     joints_.push_back(std::move(joint));
     finalized_ = false;
     return index;
@@ -229,28 +236,42 @@ class KinematicTree {
         moving_joints_.push_back(j);
       }
     }
-    // support of each link: the moving joints on its root path, those that
-    // are not mimic joints first (frame_jacobians assigns their columns, then
-    // adds the mimic ones)
+    // support of each link: the moving joints on its root path, nearest
+    // first, those that are not mimic joints first (frame_jacobians assigns
+    // their columns, then adds the mimic ones); built in topological order from
+    // the parent's list, in time linear in the total size, which is capped
+    std::vector<std::size_t> own(links_.size(), 0), mimics(links_.size(), 0), depth(links_.size(), 0);
+    std::size_t total = 0;
+    for (const std::size_t j : topo_) {
+      const auto& jt = joints_[j];
+      const std::size_t P = jt.parent_link, C = jt.child_link;
+      const bool moving = jt.type != JointType::fixed;
+      own[C] = own[P] + (moving && !jt.mimic ? 1 : 0);
+      mimics[C] = mimics[P] + (moving && jt.mimic ? 1 : 0);
+      depth[C] = depth[P] + 1;
+      total += own[C] + mimics[C];
+      if (total > max_support_entries)
+        throw std::invalid_argument(
+            "the tree is too deep: the moving joints on the root paths of its links add up to more than " +
+            std::to_string(max_support_entries) + " (a chain of k moving joints needs k (k + 1) / 2; link '" +
+            links_[C].name + "' alone has " + std::to_string(own[C] + mimics[C]) + ")");
+    }
     support_offset_.assign(links_.size() + 1, 0);
-    support_.clear();
-    for (std::size_t l = 0; l < links_.size(); ++l) {
-      support_offset_[l] = support_.size();
-      for (int pass = 0; pass < 2; ++pass)
-        for (int jl = links_[l].parent_joint; jl >= 0;
-             jl = links_[joints_[static_cast<std::size_t>(jl)].parent_link].parent_joint) {
-          const auto& jt = joints_[static_cast<std::size_t>(jl)];
-          if (jt.type != JointType::fixed && jt.mimic.has_value() == (pass == 1))
-            support_.push_back(static_cast<std::size_t>(jl));
-        }
+    for (std::size_t l = 0; l < links_.size(); ++l) support_offset_[l + 1] = support_offset_[l] + own[l] + mimics[l];
+    support_.assign(total, 0);
+    for (const std::size_t j : topo_) {
+      const auto& jt = joints_[j];
+      const std::size_t P = jt.parent_link, C = jt.child_link;
+      std::size_t* out = support_.data() + support_offset_[C];
+      const std::size_t* from = support_.data() + support_offset_[P];
+      const bool moving = jt.type != JointType::fixed;
+      if (moving && !jt.mimic) *out++ = j;
+      out = std::copy(from, from + own[P], out);
+      if (moving && jt.mimic) *out++ = j;
+      std::copy(from + own[P], from + own[P] + mimics[P], out);
     }
-    support_offset_[links_.size()] = support_.size();
     depth_max_ = 0;
-    for (std::size_t l = 0; l < links_.size(); ++l) {
-      std::size_t d = 0;
-      for (int a = static_cast<int>(l); a > 0; a = parent_link_of_[static_cast<std::size_t>(a)]) ++d;
-      depth_max_ = d > depth_max_ ? d : depth_max_;
-    }
+    for (std::size_t l = 0; l < links_.size(); ++l) depth_max_ = depth[l] > depth_max_ ? depth[l] : depth_max_;
     finalized_ = true;
   }
 
@@ -290,6 +311,9 @@ class KinematicTree {
 
   Eigen::Index nv() const { return nv_; }
   std::size_t num_frames() const { return links_.size(); }
+  /// Largest total size of the links' supports (the moving joints on their
+  /// root paths) that finalize() accepts: 2^23 entries, 64 MiB.
+  static constexpr std::size_t max_support_entries = std::size_t(1) << 23;
 
   std::vector<std::string> joint_names() const {
     std::vector<std::string> names;
@@ -300,8 +324,8 @@ class KinematicTree {
 
   /// Index of a link frame; throws std::invalid_argument("unknown frame 'X'").
   std::size_t frame_index(std::string_view link_name) const {
-    for (std::size_t l = 0; l < links_.size(); ++l)
-      if (links_[l].name == link_name) return l;
+    const auto it = link_index_.find(link_name);
+    if (it != link_index_.end()) return it->second;
     throw std::invalid_argument("unknown frame '" + std::string(link_name) + "'");
   }
 
@@ -381,6 +405,13 @@ class KinematicTree {
 
   std::vector<TreeLink<Scalar>> links_;
   std::vector<TreeJoint<Scalar>> joints_;
+  struct NameHash {
+    using is_transparent = void;
+    std::size_t operator()(std::string_view s) const { return std::hash<std::string_view>{}(s); }
+  };
+  using NameIndex = std::unordered_map<std::string, std::size_t, NameHash, std::equal_to<>>;
+  NameIndex link_index_;   ///< link name -> index
+  NameIndex joint_index_;  ///< joint name -> index
   std::vector<std::size_t> topo_;
   std::vector<int> coord_of_joint_;
   std::vector<int> parent_link_of_;

@@ -21,7 +21,9 @@
 /// `predik::UrdfError` with "source:line: joint 'name': what, value": missing
 /// file, malformed XML, unknown or unsupported joint type, a link with two
 /// parents, a cycle, several roots, a missing link, a zero axis, non-finite or
-/// malformed numbers, a mimic of an unknown joint. Defects outside what the
+/// malformed numbers, a length, angle or mimic coefficient beyond 1e6 in
+/// magnitude (`kUrdfMaxMagnitude`), a mimic of an unknown joint. The checks take
+/// time linear in the size of the document. Defects outside what the
 /// validator checks (e.g. a <robot> without a name) are reported in urdfdom's own
 /// words, captured from console_bridge instead of printed.
 
@@ -38,6 +40,7 @@
 #include <string>
 #include <string_view>
 #include <system_error>
+#include <unordered_map>
 #include <vector>
 
 #include <Eigen/Geometry>
@@ -55,7 +58,18 @@ struct UrdfError : std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
+/// Largest magnitude of an origin coordinate (m), an origin angle (rad) or a
+/// mimic multiplier / offset the loader accepts: beyond it the kinematics would
+/// lose every digit or overflow.
+inline constexpr double kUrdfMaxMagnitude = 1e6;
+
 namespace detail {
+
+/// `text` cut to `max` characters (with the full length said) for an error message.
+inline std::string urdf_excerpt(const std::string& text, std::size_t max = 60) {
+  if (text.size() <= max) return text;
+  return text.substr(0, max) + "... (" + std::to_string(text.size()) + " characters)";
+}
 
 /// While alive, routes console_bridge's output (urdfdom's diagnostics) into
 /// `errors` instead of the console; restores the previous handler and level.
@@ -128,13 +142,16 @@ class UrdfValidator {
   }
 
  private:
-  static std::string quoted(const std::string& s) { return "'" + s + "'"; }
+  static std::string quoted(const std::string& s) { return "'" + urdf_excerpt(s) + "'"; }
 
-  /// Parses `count` whitespace-separated finite numbers of attribute `key`.
-  std::vector<double> numbers(const XmlElement& e, const std::string& owner, const char* key, int count) const {
+  /// Parses `count` whitespace-separated finite numbers of attribute `key`,
+  /// each at most `max_magnitude` in magnitude.
+  std::vector<double> numbers(const XmlElement& e, const std::string& owner, const char* key, int count,
+                              double max_magnitude = std::numeric_limits<double>::infinity()) const {
     const std::string* text = e.attribute(key);
     std::vector<double> out;
-    const std::string where = owner + ": <" + e.name + "> attribute " + key + "=\"" + (text ? *text : "") + "\"";
+    const std::string where =
+        owner + ": <" + e.name + "> attribute " + key + "=\"" + urdf_excerpt(text ? *text : "") + "\"";
     const char* p = text->data();
     const char* end = p + text->size();
     auto space = [](char c) { return c == ' ' || c == '\t' || c == '\n' || c == '\r'; };
@@ -143,13 +160,16 @@ class UrdfValidator {
       if (p == end) break;
       const char* tok_end = p;
       while (tok_end < end && !space(*tok_end)) ++tok_end;
-      const std::string token(p, tok_end);
+      const std::string token = urdf_excerpt(std::string(p, tok_end));
       const char* num = p;
       if (num < tok_end && *num == '+') ++num;
       double v = 0;
       const auto [rest, ec] = std::from_chars(num, tok_end, v);
       if (ec != std::errc() || rest != tok_end) fail(e, where + ": '" + token + "' is not a number");
       if (!std::isfinite(v)) fail(e, where + ": '" + token + "' is not finite");
+      if (std::abs(v) > max_magnitude)
+        fail(e, where + ": '" + token +
+                    "' is out of range (|value| <= " + urdf_excerpt(std::to_string(max_magnitude), 12) + ")");
       out.push_back(v);
       p = tok_end;
     }
@@ -186,8 +206,8 @@ class UrdfValidator {
     if (!name || name->empty()) fail(e, "<joint> without a name");
     r.name = *name;
     const std::string owner = "joint " + quoted(r.name);
-    for (const auto& j : joints_)
-      if (j.name == r.name) fail(e, owner + " is defined twice (first on line " + std::to_string(j.xml->line) + ")");
+    if (const auto it = joint_index_.find(r.name); it != joint_index_.end())
+      fail(e, owner + " is defined twice (first on line " + std::to_string(joints_[it->second].xml->line) + ")");
     const std::string* type = e.attribute("type");
     if (!type) fail(e, owner + ": no type attribute");
     r.type = *type;
@@ -201,15 +221,15 @@ class UrdfValidator {
     const XmlElement& child = link_ref(e, owner, "child", r.child);
     if (r.parent == r.child) fail(child, owner + ": parent and child are the same link " + quoted(r.child));
     if (const XmlElement* origin = e.child("origin")) {
-      if (origin->attribute("xyz")) numbers(*origin, owner, "xyz", 3);
-      if (origin->attribute("rpy")) numbers(*origin, owner, "rpy", 3);
+      if (origin->attribute("xyz")) numbers(*origin, owner, "xyz", 3, kUrdfMaxMagnitude);
+      if (origin->attribute("rpy")) numbers(*origin, owner, "rpy", 3, kUrdfMaxMagnitude);
     }
     const bool movable = r.type != "fixed";
     if (const XmlElement* axis = e.child("axis")) {
       if (!axis->attribute("xyz")) fail(*axis, owner + ": <axis> without an xyz attribute");
       const auto a = numbers(*axis, owner, "xyz", 3);
       if (movable && std::sqrt(a[0] * a[0] + a[1] * a[1] + a[2] * a[2]) < 1e-12)
-        fail(*axis, owner + ": zero axis xyz=\"" + *axis->attribute("xyz") + "\"");
+        fail(*axis, owner + ": zero axis xyz=\"" + urdf_excerpt(*axis->attribute("xyz")) + "\"");
     }
     const XmlElement* limit = e.child("limit");
     if (!limit && (r.type == "revolute" || r.type == "prismatic"))
@@ -223,13 +243,19 @@ class UrdfValidator {
       const double upper = one("upper", r.has_upper);
       const double velocity = one("velocity", r.has_velocity);
       const double effort = one("effort", r.has_effort);
+      // an absent lower or upper is 0 (URDF's default)
+      const auto shown = [&](const char* key) {
+        const std::string* text = limit->attribute(key);
+        return text ? "=\"" + urdf_excerpt(*text) + "\"" : std::string(" (absent: 0)");
+      };
       if (r.type != "continuous" && lower > upper)
-        fail(*limit, owner + ": <limit> lower=\"" + *limit->attribute("lower") + "\" is above upper=\"" +
-                         *limit->attribute("upper") + "\"");
+        fail(*limit, owner + ": <limit> lower" + shown("lower") + " is above upper" + shown("upper"));
       if (velocity < 0)
-        fail(*limit, owner + ": <limit> velocity=\"" + *limit->attribute("velocity") + "\" is negative");
-      if (effort < 0) fail(*limit, owner + ": <limit> effort=\"" + *limit->attribute("effort") + "\" is negative");
+        fail(*limit, owner + ": <limit> velocity=\"" + urdf_excerpt(*limit->attribute("velocity")) + "\" is negative");
+      if (effort < 0)
+        fail(*limit, owner + ": <limit> effort=\"" + urdf_excerpt(*limit->attribute("effort")) + "\" is negative");
     }
+    joint_index_.emplace(r.name, joints_.size());
     joints_.push_back(std::move(r));
   }
 
@@ -240,53 +266,74 @@ class UrdfValidator {
     const std::string* master = mimic->attribute("joint");
     if (!master || master->empty()) fail(*mimic, owner + ": <mimic> without a joint attribute");
     if (*master == r.name) fail(*mimic, owner + ": <mimic joint=\"" + *master + "\"> mimics itself");
-    const auto it =
-        std::find_if(joints_.begin(), joints_.end(), [&](const UrdfJointRecord& j) { return j.name == *master; });
-    if (it == joints_.end()) fail(*mimic, owner + ": <mimic joint=\"" + *master + "\">: no joint of that name");
+    const auto found = joint_index_.find(*master);
+    if (found == joint_index_.end())
+      fail(*mimic, owner + ": <mimic joint=\"" + urdf_excerpt(*master) + "\">: no joint of that name");
+    const UrdfJointRecord& m = joints_[found->second];
     if (r.type == "fixed") fail(*mimic, owner + ": a fixed joint cannot mimic " + quoted(*master));
-    if (it->type == "fixed") fail(*mimic, owner + ": mimics the fixed joint " + quoted(*master));
-    if (mimic->attribute("multiplier")) numbers(*mimic, owner, "multiplier", 1);
-    if (mimic->attribute("offset")) numbers(*mimic, owner, "offset", 1);
+    if (m.type == "fixed") fail(*mimic, owner + ": mimics the fixed joint " + quoted(*master));
+    if (mimic->attribute("multiplier")) numbers(*mimic, owner, "multiplier", 1, kUrdfMaxMagnitude);
+    if (mimic->attribute("offset")) numbers(*mimic, owner, "offset", 1, kUrdfMaxMagnitude);
   }
 
   void check_topology() {
-    std::map<std::string, const UrdfJointRecord*> parent_joint;
-    for (const auto& j : joints_) {
-      const auto [it, inserted] = parent_joint.emplace(j.child, &j);
-      if (!inserted)
+    // links by index; parent[l]: the joint whose child is l (-1 for none)
+    std::unordered_map<std::string, std::size_t> index;
+    index.reserve(link_order_.size());
+    for (std::size_t l = 0; l < link_order_.size(); ++l) index.emplace(link_order_[l], l);
+    std::vector<long> parent(link_order_.size(), -1);
+    for (std::size_t k = 0; k < joints_.size(); ++k) {
+      const UrdfJointRecord& j = joints_[k];
+      long& p = parent[index.at(j.child)];
+      if (p >= 0) {
+        const UrdfJointRecord& first = joints_[static_cast<std::size_t>(p)];
         fail(*j.xml, "joint " + quoted(j.name) + ": link " + quoted(j.child) + " already has the parent joint " +
-                         quoted(it->second->name) + " (line " + std::to_string(it->second->xml->line) +
+                         quoted(first.name) + " (line " + std::to_string(first.xml->line) +
                          "); a link with two parents makes a loop, which a tree cannot hold");
+      }
+      p = static_cast<long>(k);
     }
-    std::vector<std::string> roots;
-    for (const auto& l : link_order_)
-      if (!parent_joint.count(l)) roots.push_back(l);
+    std::vector<std::size_t> roots;
+    for (std::size_t l = 0; l < link_order_.size(); ++l)
+      if (parent[l] < 0) roots.push_back(l);
     if (roots.empty()) fail(robot_, "no root link: every link has a parent joint, so the joints form a cycle");
     if (roots.size() > 1) {
       std::string names;
-      for (const auto& r : roots) names += (names.empty() ? "" : ", ") + quoted(r);
-      fail(*links_.at(roots[1]), "several root links (" + names + "): the links are not connected into one tree");
+      for (std::size_t i = 0; i < roots.size() && i < 8; ++i)
+        names += (names.empty() ? "" : ", ") + quoted(link_order_[roots[i]]);
+      if (roots.size() > 8) names += ", ... (" + std::to_string(roots.size()) + " in all)";
+      fail(*links_.at(link_order_[roots[1]]),
+           "several root links (" + names + "): the links are not connected into one tree");
     }
-    root_ = roots[0];
-    // every link must reach the root by walking up; otherwise it sits on a cycle
-    for (const auto& l : link_order_) {
-      std::string at = l;
-      std::set<std::string> seen;
-      while (at != root_) {
-        if (!seen.insert(at).second) {
-          const UrdfJointRecord* j = parent_joint.at(at);
-          fail(*j->xml, "joint " + quoted(j->name) + ": the joints form a cycle through link " + quoted(at));
-        }
-        at = parent_joint.at(at)->parent;
+    root_ = link_order_[roots[0]];
+    // every link must reach the root by walking up; otherwise it sits on a
+    // cycle. Each link is walked once: 0 = not seen, 1 = on the current walk,
+    // 2 = reaches the root.
+    std::vector<char> state(link_order_.size(), 0);
+    state[roots[0]] = 2;
+    std::vector<std::size_t> walk;
+    for (std::size_t l = 0; l < link_order_.size(); ++l) {
+      std::size_t at = l;
+      walk.clear();
+      while (state[at] == 0) {
+        state[at] = 1;
+        walk.push_back(at);
+        at = index.at(joints_[static_cast<std::size_t>(parent[at])].parent);
       }
+      if (state[at] == 1) {
+        const UrdfJointRecord& j = joints_[static_cast<std::size_t>(parent[at])];
+        fail(*j.xml, "joint " + quoted(j.name) + ": the joints form a cycle through link " + quoted(link_order_[at]));
+      }
+      for (const std::size_t w : walk) state[w] = 2;
     }
   }
 
   const XmlElement& robot_;
   std::string source_;
-  std::map<std::string, const XmlElement*> links_;
+  std::unordered_map<std::string, const XmlElement*> links_;
   std::vector<std::string> link_order_;
   std::vector<UrdfJointRecord> joints_;
+  std::unordered_map<std::string, std::size_t> joint_index_;  ///< name -> index in joints_
   std::string root_;
 };
 
@@ -306,12 +353,27 @@ inline KinematicTree<double> load_urdf_string(const std::string& xml, const std:
   try {
     robot = detail::parse_xml(xml);
   } catch (const detail::XmlSyntaxError& e) {
-    throw UrdfError(source_name + ":" + std::to_string(e.line) + ": malformed XML: " + e.what());
+    throw UrdfError(source_name + ":" + std::to_string(e.line) +
+                    ": malformed XML: " + detail::urdf_excerpt(e.what(), 200));
   }
   detail::UrdfValidator check(robot, source_name);
   check.run();
 
   urdf::ModelInterfaceSharedPtr model;
+  // urdfdom's links own their children (shared_ptr), so releasing the root
+  // of a long chain recurses once per link and overflows the stack (about
+  // 150,000 links): cut the child lists first, the links map owns them all
+  struct ReleaseFlat {
+    urdf::ModelInterfaceSharedPtr& model;
+    ~ReleaseFlat() {
+      if (!model) return;
+      for (auto& entry : model->links_)
+        if (entry.second) {
+          entry.second->child_links.clear();
+          entry.second->child_joints.clear();
+        }
+    }
+  } release_flat{model};
   std::string urdfdom_says;
   {
     detail::ConsoleBridgeCapture capture;

@@ -251,6 +251,10 @@ void run_method(const KinematicTree<double>& model, const ResampledMotion& targe
 inline RetargetResult retarget(const KinematicTree<double>& model, const ResampledMotion& targets,
                                const RetargetOptions& o) {
   if (targets.t.size() < 2) throw std::invalid_argument("retarget: fewer than 2 target samples");
+  if (model.nv() == 0) throw std::invalid_argument("retarget: the robot has no moving joint");
+  if (!(o.pre_roll >= 0 && o.pre_roll / o.dt <= 1e9))
+    throw std::invalid_argument("retarget: pre-roll of " + std::to_string(o.pre_roll) + " s at a time step of " +
+                                std::to_string(o.dt) + " s is out of range (at most 1e9 steps)");
   if (std::abs(targets.dt - o.dt) > 1e-12 * o.dt)
     throw std::invalid_argument("retarget: targets resampled at " + std::to_string(targets.dt) + " s, the IK steps " +
                                 std::to_string(o.dt) + " s");
@@ -348,7 +352,7 @@ struct RetargetMetrics {
 inline RetargetMetrics compute_metrics(const RetargetResult& r, double dt) {
   RetargetMetrics m;
   const Eigen::Index rows = r.q.rows(), n = r.q.cols();
-  for (std::size_t f = 0; f < r.frames.size(); ++f) {
+  for (std::size_t f = 0; f < r.frames.size() && rows >= 2; ++f) {
     RetargetMetrics::Frame fr;
     fr.name = r.frames[f];
     const auto pe = r.position_error.col(static_cast<Eigen::Index>(f)).tail(rows - 1);
@@ -359,7 +363,7 @@ inline RetargetMetrics compute_metrics(const RetargetResult& r, double dt) {
     fr.rotation_max = re.maxCoeff();
     m.frames.push_back(fr);
   }
-  if (rows >= 2) {
+  if (rows >= 2 && n > 0) {
     const Eigen::MatrixXd acc = (r.dq.bottomRows(rows - 1) - r.dq.topRows(rows - 1)) / dt;
     m.acceleration_rms = std::sqrt(acc.squaredNorm() / static_cast<double>(acc.size()));
     Eigen::Index pk = 0, pj = 0;
@@ -372,7 +376,7 @@ inline RetargetMetrics compute_metrics(const RetargetResult& r, double dt) {
       m.jerk_peak = jerk.cwiseAbs().maxCoeff();
     }
   }
-  m.velocity_peak = r.dq.cwiseAbs().maxCoeff();
+  if (r.dq.size() > 0) m.velocity_peak = r.dq.cwiseAbs().maxCoeff();
   const auto tol = [](double limit) { return 1e-9 * std::max(1.0, std::abs(limit)); };
   for (Eigen::Index k = 0; k < rows; ++k)
     for (Eigen::Index i = 0; i < n; ++i) {

@@ -94,8 +94,13 @@ inline TargetSample interpolate_target(const TargetMotion& m, std::size_t f, dou
   return detail::interpolate_segment(m, i, f, t);
 }
 
+/// Most steps `resample` makes (a guard against a time step that is absurd
+/// for the motion's span; callers cap the work far below it).
+inline constexpr double kMaxResampledSteps = 1e9;
+
 /// Resamples every frame on t_k = t_0 + k dt up to the last sample's time.
-/// Throws std::invalid_argument for dt <= 0 or not finite.
+/// Throws std::invalid_argument for dt <= 0 or not finite, or for more than
+/// kMaxResampledSteps steps.
 inline ResampledMotion resample(const TargetMotion& m, double dt) {
   if (!(dt > 0.0) || !std::isfinite(dt))
     throw std::invalid_argument("resample: time step " + std::to_string(dt) + " is not positive");
@@ -105,7 +110,12 @@ inline ResampledMotion resample(const TargetMotion& m, double dt) {
   out.dt = dt;
   const double t0 = m.t.front();
   const double span = m.t.back() - t0;
-  const auto steps = static_cast<std::size_t>(std::floor(span / dt * (1.0 + 1e-12) + 1e-9)) + 1;
+  const double count = std::floor(span / dt * (1.0 + 1e-12) + 1e-9);
+  if (!(count <= kMaxResampledSteps))
+    throw std::invalid_argument("resample: " + std::to_string(span) + " s at a time step of " + std::to_string(dt) +
+                                " s is more than " + std::to_string(static_cast<long long>(kMaxResampledSteps)) +
+                                " steps");
+  const auto steps = static_cast<std::size_t>(count) + 1;
   out.t.reserve(steps);
   out.samples.reserve(steps);
   std::size_t i = 0;

@@ -17,6 +17,7 @@
 #include <charconv>
 #include <cmath>
 #include <cstddef>
+#include <filesystem>
 #include <fstream>
 #include <iostream>
 #include <limits>
@@ -61,10 +62,18 @@ struct TargetMotion {
 };
 
 /// Relative deviation of a quaternion's norm from 1 beyond which the reader
-/// warns (it always normalizes), and the norm below which it refuses.
+/// warns (it always normalizes), and the ranges outside which it refuses a
+/// value: a quaternion norm outside [zero_norm, max_norm], a position
+/// coordinate beyond max_position (m), a time beyond max_time (s), or a time
+/// less than min_time_step (s) after the previous one (the reference
+/// velocities are differences over that step).
 struct TargetCsvOptions {
   double unit_tolerance = 1e-3;
   double zero_norm = 1e-6;
+  double max_norm = 1e6;
+  double max_position = 1e6;
+  double max_time = 1e9;
+  double min_time_step = 1e-9;
 };
 
 namespace detail {
@@ -99,8 +108,14 @@ inline std::string where(const std::string& source, std::size_t line) {
   return source + ":" + std::to_string(line) + ": ";
 }
 
+/// `text` cut to `max` characters (with the full length said) for an error message.
+inline std::string csv_excerpt(std::string_view text, std::size_t max = 40) {
+  if (text.size() <= max) return std::string(text);
+  return std::string(text.substr(0, max)) + "... (" + std::to_string(text.size()) + " characters)";
+}
+
 inline std::string column_label(std::size_t column, const std::string& name) {
-  return "column " + std::to_string(column + 1) + " ('" + name + "')";
+  return "column " + std::to_string(column + 1) + " ('" + csv_excerpt(name) + "')";
 }
 
 /// Parses a whole field as a finite double, or throws naming line and column.
@@ -113,13 +128,13 @@ inline double parse_field(std::string_view field, const std::string& source, std
   if (*first == '+') ++first;  // from_chars does not take a leading '+'
   const auto [ptr, ec] = std::from_chars(first, last, value);
   if (ec == std::errc::result_out_of_range)
-    throw TargetCsvError(where(source, line) + column_label(column, name) + ": value '" + std::string(field) +
+    throw TargetCsvError(where(source, line) + column_label(column, name) + ": value '" + csv_excerpt(field) +
                          "' is out of range");
   if (ec != std::errc() || ptr != last)
-    throw TargetCsvError(where(source, line) + column_label(column, name) + ": cannot parse '" + std::string(field) +
+    throw TargetCsvError(where(source, line) + column_label(column, name) + ": cannot parse '" + csv_excerpt(field) +
                          "' as a number");
   if (!std::isfinite(value))
-    throw TargetCsvError(where(source, line) + column_label(column, name) + ": value '" + std::string(field) +
+    throw TargetCsvError(where(source, line) + column_label(column, name) + ": value '" + csv_excerpt(field) +
                          "' is not finite");
   return value;
 }
@@ -149,7 +164,8 @@ inline TargetMotion parse_target_csv(std::istream& in, const std::string& source
   if (!have_header) throw TargetCsvError(source + ": no header line (expected 't,FRAME.px,...')");
   const std::size_t header_line = line_no;
   if (columns[0] != "t")
-    throw TargetCsvError(detail::where(source, header_line) + "header column 1 is '" + columns[0] + "', expected 't'");
+    throw TargetCsvError(detail::where(source, header_line) + "header column 1 is '" + detail::csv_excerpt(columns[0]) +
+                         "', expected 't'");
   if (columns.size() < 8 || (columns.size() - 1) % 7 != 0)
     throw TargetCsvError(detail::where(source, header_line) + "header has " + std::to_string(columns.size()) +
                          " columns; expected 't' then 7 per frame (F.px,F.py,F.pz,F.qw,F.qx,F.qy,F.qz)");
@@ -159,19 +175,20 @@ inline TargetMotion parse_target_csv(std::istream& in, const std::string& source
     const std::size_t dot = first.rfind('.');
     if (dot == std::string::npos || dot == 0 || first.substr(dot + 1) != "px")
       throw TargetCsvError(detail::where(source, header_line) + "header column " + std::to_string(2 + 7 * f) + " is '" +
-                           first + "', expected 'FRAME.px'");
+                           detail::csv_excerpt(first) + "', expected 'FRAME.px'");
     const std::string name = first.substr(0, dot);
     for (int i = 0; i < 7; ++i) {
       const std::string expected = name + "." + detail::pose_suffix(i);
       const std::string& got = columns[1 + 7 * f + static_cast<std::size_t>(i)];
       if (got != expected)
         throw TargetCsvError(detail::where(source, header_line) + "header column " +
-                             std::to_string(2 + 7 * f + static_cast<std::size_t>(i)) + " is '" + got + "', expected '" +
-                             expected + "'");
+                             std::to_string(2 + 7 * f + static_cast<std::size_t>(i)) + " is '" +
+                             detail::csv_excerpt(got) + "', expected '" + detail::csv_excerpt(expected) + "'");
     }
     for (const std::string& other : motion.frames)
       if (other == name)
-        throw TargetCsvError(detail::where(source, header_line) + "frame '" + name + "' appears twice in the header");
+        throw TargetCsvError(detail::where(source, header_line) + "frame '" + detail::csv_excerpt(name) +
+                             "' appears twice in the header");
     motion.frames.push_back(name);
   }
 
@@ -187,6 +204,21 @@ inline TargetMotion parse_target_csv(std::istream& in, const std::string& source
     std::vector<double> values(fields.size());
     for (std::size_t c = 0; c < fields.size(); ++c)
       values[c] = detail::parse_field(fields[c], source, line_no, c, columns[c]);
+    if (!(std::abs(values[0]) <= options.max_time)) {
+      std::ostringstream msg;
+      msg << detail::where(source, line_no) << detail::column_label(0, columns[0]) << ": time " << values[0]
+          << " is out of range (|t| <= " << options.max_time << " s)";
+      throw TargetCsvError(msg.str());
+    }
+    if (!motion.t.empty() && values[0] > motion.t.back() && !(values[0] - motion.t.back() >= options.min_time_step)) {
+      std::ostringstream msg;
+      msg.precision(17);
+      msg << detail::where(source, line_no) << "time " << values[0] << " is only " << values[0] - motion.t.back()
+          << " s after the previous time (line " << previous_line << "); samples must be at least ";
+      msg.precision(6);
+      msg << options.min_time_step << " s apart";
+      throw TargetCsvError(msg.str());
+    }
     if (!motion.t.empty() && !(values[0] > motion.t.back())) {
       std::ostringstream msg;
       msg.precision(17);
@@ -198,8 +230,22 @@ inline TargetMotion parse_target_csv(std::istream& in, const std::string& source
     for (std::size_t f = 0; f < frame_count; ++f) {
       const double* v = &values[1 + 7 * f];
       poses[f].p = Eigen::Vector3d(v[0], v[1], v[2]);
+      for (std::size_t i = 0; i < 3; ++i)
+        if (!(std::abs(v[i]) <= options.max_position)) {
+          std::ostringstream msg;
+          msg << detail::where(source, line_no) << detail::column_label(1 + 7 * f + i, columns[1 + 7 * f + i])
+              << ": position " << v[i] << " m is out of range (|value| <= " << options.max_position << " m)";
+          throw TargetCsvError(msg.str());
+        }
       Eigen::Quaterniond q(v[3], v[4], v[5], v[6]);
       const double norm = q.norm();
+      if (!(norm <= options.max_norm)) {
+        std::ostringstream msg;
+        msg << detail::where(source, line_no) << "frame '" << detail::csv_excerpt(motion.frames[f])
+            << "': quaternion norm " << norm << " is too large (at most " << options.max_norm << "; columns "
+            << 5 + 7 * f << "-" << 8 + 7 * f << ")";
+        throw TargetCsvError(msg.str());
+      }
       if (!(norm > options.zero_norm)) {
         std::ostringstream msg;
         msg << detail::where(source, line_no) << "frame '" << motion.frames[f] << "': quaternion norm " << norm
@@ -224,6 +270,9 @@ inline TargetMotion parse_target_csv(std::istream& in, const std::string& source
 /// Reads a target-motion CSV file (see parse_target_csv).
 inline TargetMotion read_target_csv(const std::string& path, std::ostream* warnings = &std::cerr,
                                     const TargetCsvOptions& options = {}) {
+  std::error_code ec;
+  if (std::filesystem::is_directory(path, ec))
+    throw TargetCsvError("cannot read target CSV '" + path + "': it is a directory");
   std::ifstream in(path);
   if (!in) throw TargetCsvError("cannot open target CSV '" + path + "'");
   return parse_target_csv(in, path, warnings, options);

@@ -94,6 +94,10 @@ inline TargetMotion valve_demo(const ValveDemoOptions& o) {
   require(o.noise_pos >= 0 && std::isfinite(o.noise_pos), "noise-pos must be >= 0");
   require(o.noise_rot_deg >= 0 && std::isfinite(o.noise_rot_deg), "noise-rot must be >= 0");
   require(o.center.allFinite(), "center must be finite");
+  require(std::isfinite(o.amplitude_deg), "amplitude must be finite");
+  require(std::isfinite(o.cycles) && o.cycles >= 0, "cycles must be >= 0 and finite");
+  require(std::isfinite(o.ramp) && o.ramp >= 0, "ramp must be >= 0 and finite");
+  require(o.grip_rotation.allFinite(), "grip rotation must be finite");
   require(!o.left_frame.empty() && !o.right_frame.empty() && o.left_frame != o.right_frame,
           "the two frame names must be distinct and not empty");
 
@@ -116,6 +120,9 @@ inline TargetMotion valve_demo(const ValveDemoOptions& o) {
       pose.q = (detail::quaternion_exp(sigma_r * dr) * pose.q).normalized();
       row.push_back(pose);
     }
+    for (const FramePose& pose : row)
+      require(pose.p.cwiseAbs().maxCoeff() <= TargetCsvOptions{}.max_position,
+              "center, radius and noise put a hand beyond the positions a target CSV may hold");
     m.t.push_back(t);
     m.poses.push_back(std::move(row));
   }
