@@ -116,7 +116,7 @@ class GramDualMethod {
       for (Eigen::Index c = 0; c < n + m; ++c)
         if (const int side = warm_side(c)) push(c, side, false);
     }
-    recompute(p, false);
+    recompute(p, true);
     if (dep_eq) {
       // skipped equalities must hold at x, or the equalities are inconsistent
       form_ax(p);
@@ -126,12 +126,16 @@ class GramDualMethod {
         if (p.lA(j) == p.uA(j) && row_norm(j) > Scalar(0) && std::abs(Ax_(j) - p.lA(j)) > feas_tol(p.lA(j)))
           return QpStatus::infeasible;
     }
+    // x, u were just computed from W (and refined): a first scan that finds nothing
+    // violated ends the solve without a second recompute
+    bool fresh = true;
     if (warm) {
+      const int before = iters;
       const QpStatus st = restore_dual(p, iters, Scalar(0), settings.max_iterations);
       if (st != QpStatus::optimal) return st;
+      fresh = iters == before;
     }
     // --- main loop ---
-    bool fresh = false;  // x, u recomputed from W since the last step
     for (;;) {
       // most violated constraint, scaled by its normal; ties -> smallest index
       Eigen::Index pc = -1;
@@ -409,11 +413,17 @@ class GramDualMethod {
     ws_.backward(w_, ws_.lambda);
     form_x(p, -1, 0, Scalar(0));
     if (!refine || k == 0) return;
+    Scalar emax(0), bmax(1);
     for (Eigen::Index i = 0; i < k; ++i) {
       const Eigen::Index c = ws_.id(i);
       const int side = ws_.side(i);
-      g_(i) = rhs(p, c, side) - Scalar(side) * dot_normal(p, c, x_);
+      const Scalar b = rhs(p, c, side);
+      g_(i) = b - Scalar(side) * dot_normal(p, c, x_);
+      emax = std::max(emax, Scalar(std::abs(g_(i))));
+      bmax = std::max(bmax, Scalar(std::abs(b)));
     }
+    // residual at rounding level: nothing to refine
+    if (emax <= Scalar(4) * std::numeric_limits<Scalar>::epsilon() * bmax) return;
     ws_.forward(g_, w_);
     ws_.backward(w_, r_);
     for (Eigen::Index i = 0; i < k; ++i) ws_.lambda(i) += r_(i);
