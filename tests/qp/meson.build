@@ -6,13 +6,15 @@ test_qp_nomalloc = executable('test_qp_nomalloc', 'test_qp_nomalloc.cpp',
 test('qp_nomalloc', test_qp_nomalloc, suite: 'qp')
 
 # the warm-start fast path (guess and verify) against cold solves
+# (the tests that solve with ActiveSetSolver<double> link the compiled part, predik/config.hpp;
+# the no-allocation test stays header-only: Eigen's malloc check is compiled into the code it watches)
 test_qp_guess = executable('test_qp_guess', 'test_qp_warm_guess.cpp',
-  link_with: test_main, dependencies: test_deps, cpp_args: test_args)
+  link_with: test_main, dependencies: [test_deps, predik_lib_dep], cpp_args: test_args)
 test('qp_guess', test_qp_guess, suite: 'qp', timeout: 300)
 
 if nlopt_dep.found()
   test_qp = executable('test_qp', 'test_qp_random.cpp', 'test_qp_reference.cpp',
-    link_with: test_main, dependencies: test_deps + [predik_nlopt_dep, qp_json_dep], cpp_args: test_args)
+    link_with: test_main, dependencies: test_deps + [predik_lib_dep, qp_json_dep], cpp_args: test_args)
   test('qp', test_qp, suite: 'qp', timeout: 300)
 endif
 
@@ -40,7 +42,7 @@ endif
 
 # IK-shaped families at n = 30..240: many active bounds, dependent equalities, infeasible boxes
 test_qp_ik_families = executable('test_qp_ik_families', 'test_qp_ik_families.cpp',
-  link_with: test_main, dependencies: test_deps, cpp_args: test_args)
+  link_with: test_main, dependencies: [test_deps, predik_lib_dep], cpp_args: test_args)
 test('qp_ik_families', test_qp_ik_families, suite: 'qp', timeout: 300)
 
 # the QP validation (qp/validate.hpp) and the JSON reader on hostile files
