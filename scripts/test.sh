@@ -25,10 +25,14 @@ run_suite() {  # name, build dir, meson setup args...
   passed=$((passed + ${ok:-0})); failed=$((failed + ${fail:-0}))
 }
 run_suite release build-test -Doptimization=2 -Ddebug=false -Db_ndebug=false -Dwerror=true
+# UBSan's null and alignment checks are left out: on Eigen's code they double the
+# compile time of every file, and AddressSanitizer already stops on a null or
+# wild access; the other checks (overflow, float-to-int, shifts, bounds, ...) stay.
 if [ "${PREDIK_SKIP_SANITIZERS:-0}" != 1 ]; then
   ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
     run_suite sanitizers build-asan -Doptimization=1 -Ddebug=false -Db_ndebug=false -Dwerror=true \
-      -Db_sanitize=address,undefined -Dcpp_args=-fsanitize=float-cast-overflow -Dcpp_link_args=-fsanitize=float-cast-overflow \
+      -Db_sanitize=address,undefined -Dcpp_link_args=-fsanitize=float-cast-overflow \
+      -Dcpp_args=-fsanitize=float-cast-overflow,-fno-sanitize=null,-fno-sanitize=alignment \
       -Db_lundef=false -Dcli=true -Dexamples=false
 fi
 echo "$passed passed, $failed failed"
