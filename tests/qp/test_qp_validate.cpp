@@ -68,7 +68,7 @@ TEST_CASE("qp validate: each defect is named") {
     p.H(1, 0) = 2;
     CHECK(predik::qp_problem_defect(p).find("H is not symmetric: H[0][1] = 1 but H[1][0] = 2") == 0);
   }
-  SUBCASE("the saddle of the issue: P = diag(-1, 1)") {
+  SUBCASE("a saddle: P = diag(-1, 1)") {
     p.H(0, 0) = -1;
     CHECK(predik::qp_problem_defect(p).find("smallest eigenvalue is -1") != std::string::npos);
   }
