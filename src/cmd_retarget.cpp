@@ -291,6 +291,7 @@ void run_retarget(const RetargetArgs& a) {
      << metrics_header(main_metrics);
   if (standard_metrics) md << metrics_row("standard", *standard_metrics);
   md << metrics_row(to_string(o.method), main_metrics);
+  md << retarget_failure_notes(main_run, main_metrics);
   md << "\nPeak joint acceleration of " << to_string(o.method) << ": joint `"
      << main_run.joint_names[main_metrics.acceleration_peak_joint] << "` at t = " << main_metrics.acceleration_peak_time
      << " s.\n";
@@ -378,6 +379,7 @@ void add_retarget_commands(CLI::App& app) {
       throw Error("retarget: give --targets CSV, or --bvh FILE --map MAP.json");
     if (!ra->bvh.empty() && ra->map.empty()) throw Error("--bvh " + ra->bvh + ": needs --map MAP.json");
     if (!ra->bvh.empty()) ra->targets = ra->bvh;  // names the input in messages and metrics.md
+    ra->options.failure_dir = ra->out;            // failed QPs are written next to the results
     run_retarget(*ra);
   });
 }

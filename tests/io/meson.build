@@ -32,3 +32,10 @@ if get_option('cli') and urdfdom_dep.found()
   test('bvh_cli_retarget_no_map', predik_exe, suite: 'io', should_fail: true,
     args: ['retarget', '--urdf', robots_dir / 'hrp4_upper.urdf', '--bvh', clip, '--out', meson.current_build_dir() / 'no_map'])
 endif
+
+# retargeting with failing IK steps: braking within the limits, listed failures, replayable QP files
+if urdfdom_dep.found()
+  test_retarget_failures = executable('test_retarget_failures', 'test_retarget_failures.cpp',
+    link_with: test_main, dependencies: [test_deps, predik_urdf_dep, dependency('nlohmann_json')], cpp_args: test_args)
+  test('retarget_failures', test_retarget_failures, suite: 'io', timeout: 300)
+endif

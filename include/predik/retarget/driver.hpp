@@ -13,8 +13,10 @@
 /// part of the output; every method starts from the same state.
 ///
 /// A target out of reach shows up as tracking error (the task slack absorbs
-/// it); a step whose QP is not solved to optimality leaves the joints where
-/// they are, at rest, and is counted (`failed_steps`), and the run goes on.
+/// it). A step whose QP is not solved to optimality brakes every joint towards
+/// rest within its acceleration limit (or `failure_deceleration`), is counted
+/// and listed (`failures`: time, status, the QP as `predik qp` JSON), prints one
+/// warning line, and the run goes on from the braked state.
 
 #include <algorithm>
 #include <chrono>
@@ -23,6 +25,7 @@
 #include <fstream>
 #include <limits>
 #include <optional>
+#include <sstream>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -92,6 +95,22 @@ struct RetargetOptions {
     double weight = 1.0;
   };
   std::vector<FrameTask> frame_tasks;
+  /// A step whose QP is not optimal brakes every joint towards rest within its
+  /// acceleration limit, or within this deceleration (rad/s^2) where the joint has none.
+  double failure_deceleration = 10.0;
+  std::string failure_dir;       ///< where the failed QPs go as `predik qp` JSON ("" : not written)
+  int failure_files = 20;        ///< at most this many QP files and warning lines per run
+  bool failure_warnings = true;  ///< one line on stderr per failed step (up to failure_files)
+  /// Steps (0-based) whose QP result is discarded as if the solver had stopped
+  /// at max_iterations: the fallback runs there (tests and what-if studies).
+  std::vector<std::size_t> forced_failures;
+};
+
+/// A step whose QP did not reach `optimal`.
+struct RetargetFailure {
+  double t = 0;  ///< start of the step (s)
+  QpStatus status = QpStatus::invalid_input;
+  std::string qp_file;  ///< the QP as `predik qp` JSON, "" if not written
 };
 
 /// The joint trajectory of one run: row k is the state at t[k] (row 0: initial state).
@@ -106,6 +125,7 @@ struct RetargetResult {
   std::vector<double> step_seconds;  ///< wall time of each IK step
   int failed_steps = 0;
   std::optional<QpStatus> first_failure;
+  std::vector<RetargetFailure> failures;                             ///< every failed step, in order
   Eigen::VectorXd lower, upper, velocity_limit, acceleration_limit;  ///< limits used
   std::string initial_posture;                                       ///< how the initial posture was chosen
 };
@@ -218,16 +238,42 @@ void run_method(const KinematicTree<double>& model, const ResampledMotion& targe
   const std::size_t steps = targets.t.size() - 1;
   record_state(model, data, targets, target_frames, link_frames, r, 0, 0, q0, zero, zero);
   int last_percent = -1;
+  Eigen::VectorXd q_brake(n), dq_brake(n), ddq_brake(n);
   for (std::size_t k = 0; k < steps; ++k) {
+    // The fallback of this step, from the state before it: brake towards rest within the limits.
+    {
+      const auto& st = ik.state();
+      for (Eigen::Index i = 0; i < n; ++i) {
+        const double a = std::isfinite(r.acceleration_limit[i]) ? r.acceleration_limit[i] : o.failure_deceleration;
+        ddq_brake[i] = std::clamp(-st.dq[i] / o.dt, -a, a);
+        dq_brake[i] = st.dq[i] + o.dt * ddq_brake[i];
+        q_brake[i] = std::clamp(st.q[i] + o.dt * dq_brake[i], r.lower[i], r.upper[i]);
+      }
+    }
     const auto t0 = std::chrono::steady_clock::now();
-    const auto res = ik.step();
+    auto res = ik.step();
     const auto t1 = std::chrono::steady_clock::now();
+    if (res.advanced && std::find(o.forced_failures.begin(), o.forced_failures.end(), k) != o.forced_failures.end())
+      res.advanced = false, res.status = QpStatus::max_iterations;
     r.step_seconds.push_back(std::chrono::duration<double>(t1 - t0).count());
     if (!res.advanced) {
       ++r.failed_steps;
       if (!r.first_failure) r.first_failure = res.status;
-      const Eigen::VectorXd q = ik.state().q;
-      ik.reset(targets.t[k + 1], q, zero, zero);
+      RetargetFailure failure{targets.t[k], res.status, {}};
+      const bool report = static_cast<int>(r.failures.size()) < o.failure_files;
+      if (report && !o.failure_dir.empty()) {
+        failure.qp_file = o.failure_dir + "/failed_qp_" + to_string(o.method) + "_" + std::to_string(k) + ".json";
+        ik.write_problem_json(failure.qp_file);
+      }
+      if (report && o.failure_warnings)
+        std::fprintf(stderr,
+                     "%spredik retarget: warning: %s step at t = %.4f s: QP %s; braking within the "
+                     "acceleration limits%s%s\n",
+                     o.progress ? "\n" : "", to_string(o.method), targets.t[k],
+                     std::string(to_string(res.status)).c_str(), failure.qp_file.empty() ? "" : ", QP written to ",
+                     failure.qp_file.c_str());
+      r.failures.push_back(std::move(failure));
+      ik.reset(targets.t[k + 1], q_brake, dq_brake, ddq_brake);
     }
     const auto& st = ik.state();
     record_state(model, data, targets, target_frames, link_frames, r, k + 1, k + 1, st.q, st.dq, st.ddq);
@@ -341,16 +387,27 @@ struct RetargetMetrics {
   std::size_t acceleration_peak_joint = 0;             ///< where acceleration_peak occurs
   double acceleration_peak_time = 0;                   ///< s
   /// Samples (joint x instant) outside a position / velocity / acceleration
-  /// limit by more than 1e-9 (relative); acceleration: the method's own qddot.
+  /// limit L by more than limit_tolerance (1 + |L|); acceleration: the method's own qddot.
   int position_violations = 0, velocity_violations = 0, acceleration_violations = 0;
   int failed_steps = 0;
+  double limit_tolerance = 0;  ///< relative tolerance of the limit checks (see compute_metrics)
   double step_mean_us = 0, step_median_us = 0, step_max_us = 0;
 
   int limit_violations() const { return position_violations + velocity_violations + acceleration_violations; }
 };
 
-inline RetargetMetrics compute_metrics(const RetargetResult& r, double dt) {
+/// Relative tolerance of the limit checks: a sample violates a limit L when it is
+/// beyond it by more than tol (1 + |L|). 10x the QP solver's feasibility
+/// tolerance (1e-9 (1 + |bound|)), because the QP bounds its own variables: for
+/// Newmark the joint accelerations, whose bound for a velocity limit carries a
+/// 1 / (gamma dt) factor, so a velocity excess the solver accepts reaches a few
+/// 1e-9 rad/s at limits of about 3 rad/s.
+inline constexpr double retarget_limit_tolerance = 1e-8;
+
+inline RetargetMetrics compute_metrics(const RetargetResult& r, double dt,
+                                       double limit_tolerance = retarget_limit_tolerance) {
   RetargetMetrics m;
+  m.limit_tolerance = limit_tolerance;
   const Eigen::Index rows = r.q.rows(), n = r.q.cols();
   for (std::size_t f = 0; f < r.frames.size() && rows >= 2; ++f) {
     RetargetMetrics::Frame fr;
@@ -377,7 +434,7 @@ inline RetargetMetrics compute_metrics(const RetargetResult& r, double dt) {
     }
   }
   if (r.dq.size() > 0) m.velocity_peak = r.dq.cwiseAbs().maxCoeff();
-  const auto tol = [](double limit) { return 1e-9 * std::max(1.0, std::abs(limit)); };
+  const auto tol = [&](double limit) { return limit_tolerance * (1.0 + std::abs(limit)); };
   for (Eigen::Index k = 0; k < rows; ++k)
     for (Eigen::Index i = 0; i < n; ++i) {
       if (r.q(k, i) < r.lower[i] - tol(r.lower[i]) || r.q(k, i) > r.upper[i] + tol(r.upper[i])) ++m.position_violations;
@@ -396,6 +453,23 @@ inline RetargetMetrics compute_metrics(const RetargetResult& r, double dt) {
     m.step_max_us = 1e6 * s.back();
   }
   return m;
+}
+
+/// Markdown lines for metrics.md: the limit tolerance and the failed steps of a run.
+inline std::string retarget_failure_notes(const RetargetResult& r, const RetargetMetrics& m) {
+  std::ostringstream s;
+  s << "\nLimit checks: a (joint, instant) counts as a violation beyond " << m.limit_tolerance
+    << " (1 + |limit|), 10x the QP solver's feasibility tolerance (its bounds are on the QP's own variables).\n";
+  if (r.failures.empty()) {
+    s << "\nFailed steps of " << to_string(r.method) << ": none.\n";
+    return s.str();
+  }
+  s << "\nFailed steps of " << to_string(r.method) << " (QP not optimal; the joints braked within their "
+    << "acceleration limits): " << r.failures.size() << "\n\n| t (s) | QP status | QP file |\n| --- | --- | --- |\n";
+  for (const auto& f : r.failures)
+    s << "| " << f.t << " | " << to_string(f.status) << " | " << (f.qp_file.empty() ? "-" : "`" + f.qp_file + "`")
+      << " |\n";
+  return s.str();
 }
 
 /// Writes `t`, then per joint NAME.q, NAME.dq, NAME.ddq.
