@@ -7,7 +7,7 @@ project('predik', 'cpp',
 cpp = meson.get_compiler('cpp')
 
 # ---- the header-only core -------------------------------------------------
-eigen_dep = dependency('eigen3', version: '>=3.4')
+eigen_dep = dependency('eigen3', version: '>=3.4', include_type: 'system')  # its warnings are not ours
 inc = include_directories('include')
 
 predik_dep = declare_dependency(include_directories: inc, dependencies: [eigen_dep])

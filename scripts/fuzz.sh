@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Fuzzes the input readers with libFuzzer under AddressSanitizer and UBSan
 # (with float-cast-overflow): the URDF loader, the QP JSON reader, the
-# target-motion CSV reader (fuzz/fuzz_*.cpp).
+# target-motion CSV reader, the BVH reader (fuzz/fuzz_*.cpp).
 #
 #   scripts/fuzz.sh [SECONDS_PER_TARGET] [TARGET...]   (default 60 s, every target)
 #
@@ -19,7 +19,7 @@ cd "$root"
 seconds=${1:-60}
 shift || true
 targets=("$@")
-[ ${#targets[@]} -gt 0 ] || targets=(urdf qp_json target_csv)
+[ ${#targets[@]} -gt 0 ] || targets=(urdf qp_json target_csv bvh)
 build=${FUZZ_BUILD:-build-fuzz}
 
 bash scripts/deps.sh
@@ -37,12 +37,13 @@ mkdir -p "$build"
 flags=(-std=c++20 -O1 -g -fno-omit-frame-pointer
        -fsanitize=fuzzer,address,undefined,float-cast-overflow -fno-sanitize-recover=all
        -Iinclude $(pkg-config --cflags eigen3))
-declare -A extra_flags=([urdf]="$(pkg-config --cflags urdfdom) -DPREDIK_HAS_URDFDOM=1" [qp_json]="" [target_csv]="")
-declare -A extra_libs=([urdf]="$(pkg-config --libs urdfdom)" [qp_json]="" [target_csv]="")
+declare -A extra_flags=([urdf]="$(pkg-config --cflags urdfdom) -DPREDIK_HAS_URDFDOM=1" [qp_json]="" [target_csv]="" [bvh]="")
+declare -A extra_libs=([urdf]="$(pkg-config --libs urdfdom)" [qp_json]="" [target_csv]="" [bvh]="")
 declare -A seeds=([urdf]="fuzz/corpus/urdf tests/urdf/data data/robots tests/retarget/data"
                   [qp_json]="fuzz/corpus/qp_json tests/qp/data tests/data/qp"
-                  [target_csv]="fuzz/corpus/target_csv tests/retarget/data")
-declare -A max_len=([urdf]=16384 [qp_json]=8192 [target_csv]=4096)
+                  [target_csv]="fuzz/corpus/target_csv tests/retarget/data"
+                  [bvh]="fuzz/corpus/bvh tests/io/data")
+declare -A max_len=([urdf]=16384 [qp_json]=8192 [target_csv]=4096 [bvh]=8192)
 
 export ASAN_OPTIONS=${ASAN_OPTIONS:-detect_leaks=1}
 export UBSAN_OPTIONS=${UBSAN_OPTIONS:-print_stacktrace=1:halt_on_error=1}

@@ -32,7 +32,7 @@ if [ "${PREDIK_SKIP_SANITIZERS:-0}" != 1 ]; then
   ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
     run_suite sanitizers build-asan -Doptimization=1 -Ddebug=false -Db_ndebug=false -Dwerror=true \
       -Db_sanitize=address,undefined -Dcpp_link_args=-fsanitize=float-cast-overflow \
-      -Dcpp_args=-fsanitize=float-cast-overflow,-fno-sanitize=null,-fno-sanitize=alignment \
+      "-Dcpp_args=-fsanitize=float-cast-overflow -fno-sanitize=null,alignment" \
       -Db_lundef=false -Dcli=true -Dexamples=false
 fi
 echo "$passed passed, $failed failed"

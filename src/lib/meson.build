@@ -2,8 +2,9 @@
 # compiled once (include/predik/config.hpp). One file per heavy instantiation,
 # so that the files build in parallel and none takes long.
 predik_lib_src = ['kinematic_tree.cpp', 'active_set.cpp', 'predictive_ik_euler.cpp', 'predictive_ik_explicit.cpp',
-                  'predictive_ik_newmark.cpp', 'predictive_ik_bspline.cpp', 'planar4_a.cpp', 'planar4_b.cpp']
-predik_lib_deps = [predik_dep]
+                  'predictive_ik_newmark.cpp', 'predictive_ik_bspline.cpp', 'planar4_a.cpp', 'planar4_b.cpp',
+                  'retarget.cpp', 'retarget_io.cpp', 'bvh.cpp', 'qp_json.cpp']
+predik_lib_deps = [predik_dep, dependency('nlohmann_json')]
 if urdfdom_dep.found()
   predik_lib_src += 'urdf.cpp'
   predik_lib_deps += predik_urdf_dep

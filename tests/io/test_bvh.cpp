@@ -160,7 +160,7 @@ TEST_CASE("bvh: malformed files give one error naming file, line and token") {
       {"unbalanced_close.bvh", ":7:", "unbalanced '}'"},
       {"channel_mismatch.bvh", ":16:", "frame 2 has 8 values, the HIERARCHY declares 9 channels"},
       {"non_numeric.bvh", ":11:", "cannot parse 'abc' as a finite number (frame 2, channel 'Hips.Xrotation')"},
-      {"zero_frame_time.bvh", ":9:", "'Frame Time:' must be positive (seconds per frame), found '0'"},
+      {"zero_frame_time.bvh", ":9:", "'Frame Time:' must be positive and at most 1e6 (seconds per frame), found '0'"},
       {"negative_frame_time.bvh", ":9:", "found '-0.01'"},
       {"duplicate_joint.bvh", ":11:", "joint name 'Arm' is used twice (first on line 6)"},
       {"truncated_rows.bvh", ":11:", "truncated file: 'Frames: 4' declared but only 2 motion rows found"},
@@ -193,5 +193,12 @@ TEST_CASE("bvh: malformed files give one error naming file, line and token") {
   CHECK(contains(error_of(head + "Frames: 1.5\nFrame Time: 0.1\n0\n"), "inline.bvh:8: 'Frames:' needs"));
   CHECK(contains(error_of(head + "Frames: 1\nFrame Time: x\n0\n"), "inline.bvh:9: 'Frame Time:' needs a number"));
   CHECK(contains(error_of("HIERARCHY\nROOT A\n{\nOFFSET 0 0 0\nCHANNELS 7\n}\n"), "inline.bvh:5: channel count"));
+  // Magnitudes beyond 1e6 (the forward kinematics would overflow or lose every digit).
+  CHECK(contains(error_of(head + "Frames: 1\nFrame Time: 0.1\n1e300\n"),
+                 "inline.bvh:10: value '1e300' (frame 1, channel 'A.Zrotation') is beyond 1e6"));
+  CHECK(contains(error_of("HIERARCHY\nROOT A\n{\nOFFSET 0 1e200 0\nCHANNELS 1 Zrotation\n}\n"),
+                 "inline.bvh:4: value '1e200'"));
+  CHECK(contains(error_of(head + "Frames: 1\nFrame Time: 1e9\n0\n"), "inline.bvh:9: 'Frame Time:' must be positive"));
+  CHECK(error_of(head + "Frames: 1\nFrame Time: 0.1\n-1e6\n").empty());
   CHECK(error_of(head + "Frames: 0\nFrame Time: 0.1\n").empty());
 }

@@ -41,6 +41,15 @@
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 
+#include "predik/config.hpp"
+// The non-template functions below are defined here for header-only use, and in
+// libpredik (src/lib/bvh.cpp) with PREDIK_SEPARATE_COMPILATION (predik/config.hpp).
+#if !defined(PREDIK_SEPARATE_COMPILATION) || defined(PREDIK_DEFINE_BVH)
+#define PREDIK_BVH_DEFINITIONS 1
+#else
+#define PREDIK_BVH_DEFINITIONS 0
+#endif
+
 namespace predik {
 
 /// Thrown for malformed BVH input (setup time, never in a loop).
@@ -202,6 +211,11 @@ inline std::vector<BvhToken> bvh_tokenize(std::string_view text) {
   return out;
 }
 
+/// Largest magnitude of a BVH value (an OFFSET, a position in file units, an
+/// angle in degrees) the reader accepts: beyond it the skeleton's forward
+/// kinematics would lose every digit or overflow.
+inline constexpr double kBvhMaxMagnitude = 1e6;
+
 inline bool bvh_parse_number(std::string_view s, double& value) {
   if (s.empty()) return false;
   const char* first = s.data();
@@ -238,8 +252,9 @@ class BvhParser {
     const BvhToken& ft = next("the frame time after 'Frame Time:'");
     if (!bvh_parse_number(ft.text, m_.frame_time))
       fail(ft, "'Frame Time:' needs a number, found '" + std::string(ft.text) + "'");
-    if (!(m_.frame_time > 0))
-      fail(ft, "'Frame Time:' must be positive (seconds per frame), found '" + std::string(ft.text) + "'");
+    if (!(m_.frame_time > 0) || m_.frame_time > kBvhMaxMagnitude)
+      fail(ft,
+           "'Frame Time:' must be positive and at most 1e6 (seconds per frame), found '" + std::string(ft.text) + "'");
     const std::size_t header_line = ft.line;
     m_.frames.resize(static_cast<Eigen::Index>(frame_count), static_cast<Eigen::Index>(m_.channel_count));
     // Rows: the tokens of each following line form one frame.
@@ -261,6 +276,9 @@ class BvhParser {
         if (!bvh_parse_number(tok.text, v))
           fail(tok, "cannot parse '" + std::string(tok.text) + "' as a finite number (frame " + std::to_string(k + 1) +
                         ", channel " + channel_label(c) + ")");
+        if (std::abs(v) > kBvhMaxMagnitude)
+          fail(tok, "value '" + std::string(tok.text) + "' (frame " + std::to_string(k + 1) + ", channel " +
+                        channel_label(c) + ") is beyond 1e6 in magnitude");
         m_.frames(static_cast<Eigen::Index>(k), static_cast<Eigen::Index>(c)) =
             is_rotation(channel_kind(c)) ? v : options_.scale * v;
       }
@@ -299,6 +317,8 @@ class BvhParser {
     const BvhToken& t = next(what);
     double v = 0;
     if (!bvh_parse_number(t.text, v)) fail(t, "cannot parse '" + std::string(t.text) + "' as a number (" + what + ")");
+    if (std::abs(v) > kBvhMaxMagnitude)
+      fail(t, "value '" + std::string(t.text) + "' (" + what + ") is beyond 1e6 in magnitude");
     return v;
   }
 
@@ -402,23 +422,35 @@ class BvhParser {
 }  // namespace detail
 
 /// Parses BVH text; `source` names it in messages.
-inline BvhMotion parse_bvh(std::string_view text, const std::string& source, const BvhOptions& options = {}) {
+PREDIK_INLINE BvhMotion parse_bvh(std::string_view text, const std::string& source, const BvhOptions& options = {})
+#if PREDIK_BVH_DEFINITIONS
+{
   if (!(options.scale > 0) || !std::isfinite(options.scale))
     throw BvhError(source + ": the length scale must be positive and finite");
   return detail::BvhParser(text, source, options).parse();
 }
+#else
+    ;
+#endif
 
 /// Reads a BVH file (see parse_bvh).
-inline BvhMotion read_bvh(const std::string& path, const BvhOptions& options = {}) {
+PREDIK_INLINE BvhMotion read_bvh(const std::string& path, const BvhOptions& options = {})
+#if PREDIK_BVH_DEFINITIONS
+{
   std::ifstream in(path, std::ios::binary);
   if (!in) throw BvhError("cannot open BVH file '" + path + "'");
   const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
   return parse_bvh(text, path, options);
 }
+#else
+    ;
+#endif
 
 /// Writes a motion as BVH (lengths divided by `scale`, so that reading with
 /// the same scale gives it back); `decimals` digits after the point.
-inline void write_bvh(std::ostream& out, const BvhMotion& m, double scale = 1.0, int decimals = 6) {
+PREDIK_INLINE void write_bvh(std::ostream& out, const BvhMotion& m, double scale = 1.0, int decimals = 6)
+#if PREDIK_BVH_DEFINITIONS
+{
   std::vector<int> depth(m.joints.size(), 0);
   out << "HIERARCHY\n";
   out.setf(std::ios::fixed);
@@ -465,12 +497,20 @@ inline void write_bvh(std::ostream& out, const BvhMotion& m, double scale = 1.0,
     out << '\n';
   }
 }
+#else
+    ;
+#endif
 
-inline void write_bvh(const std::string& path, const BvhMotion& m, double scale = 1.0, int decimals = 6) {
+PREDIK_INLINE void write_bvh(const std::string& path, const BvhMotion& m, double scale = 1.0, int decimals = 6)
+#if PREDIK_BVH_DEFINITIONS
+{
   std::ofstream out(path);
   if (!out) throw BvhError("cannot write BVH file '" + path + "'");
   write_bvh(out, m, scale, decimals);
   if (!out) throw BvhError("error while writing BVH file '" + path + "'");
 }
+#else
+    ;
+#endif
 
 }  // namespace predik

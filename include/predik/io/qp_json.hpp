@@ -30,6 +30,15 @@
 
 #include "predik/qp/problem.hpp"
 
+#include "predik/config.hpp"
+// The non-template functions below are defined here for header-only use, and in
+// libpredik (src/lib/qp_json.cpp) with PREDIK_SEPARATE_COMPILATION (predik/config.hpp).
+#if !defined(PREDIK_SEPARATE_COMPILATION) || defined(PREDIK_DEFINE_QP_JSON)
+#define PREDIK_QP_JSON_DEFINITIONS 1
+#else
+#define PREDIK_QP_JSON_DEFINITIONS 0
+#endif
+
 namespace predik {
 
 /// A QP read from JSON, with the metadata of the file.
@@ -133,7 +142,9 @@ inline const nlohmann::json& qp_json_array(const nlohmann::json& j, const char* 
 }  // namespace detail
 
 /// Parses a QP from a JSON value; `source` names it in error messages.
-inline QpJsonFile parse_qp_json(const nlohmann::json& j, const std::string& source, bool rows_to_bounds = true) {
+PREDIK_INLINE QpJsonFile parse_qp_json(const nlohmann::json& j, const std::string& source, bool rows_to_bounds = true)
+#if PREDIK_QP_JSON_DEFINITIONS
+{
   using detail::qp_json_error;
   using detail::qp_json_excerpt;
   using detail::qp_json_number;
@@ -245,10 +256,16 @@ inline QpJsonFile parse_qp_json(const nlohmann::json& j, const std::string& sour
   }
   return f;
 }
+#else
+    ;
+#endif
 
 /// Parses a QP from JSON text; `source` names it in error messages (syntax
 /// errors and overflowing numbers name the key being read).
-inline QpJsonFile parse_qp_json_text(const std::string& text, const std::string& source, bool rows_to_bounds = true) {
+PREDIK_INLINE QpJsonFile parse_qp_json_text(const std::string& text, const std::string& source,
+                                            bool rows_to_bounds = true)
+#if PREDIK_QP_JSON_DEFINITIONS
+{
   detail::QpJsonPath path;
   nlohmann::json j;
   try {
@@ -265,9 +282,14 @@ inline QpJsonFile parse_qp_json_text(const std::string& text, const std::string&
   }
   return parse_qp_json(j, source, rows_to_bounds);
 }
+#else
+    ;
+#endif
 
 /// Reads a QP JSON file; throws std::runtime_error naming `path` and the fault.
-inline QpJsonFile read_qp_json(const std::string& path, bool rows_to_bounds = true) {
+PREDIK_INLINE QpJsonFile read_qp_json(const std::string& path, bool rows_to_bounds = true)
+#if PREDIK_QP_JSON_DEFINITIONS
+{
   std::error_code ec;
   if (std::filesystem::is_directory(path, ec)) throw std::runtime_error(path + ": is a directory, not a QP file");
   std::ifstream in(path, std::ios::binary);
@@ -281,6 +303,9 @@ inline QpJsonFile read_qp_json(const std::string& path, bool rows_to_bounds = tr
   if (in.bad()) throw std::runtime_error(path + ": cannot read the file");
   return parse_qp_json_text(text.str(), path, rows_to_bounds);
 }
+#else
+    ;
+#endif
 
 /// The JSON of a problem (any sizes); bounds become identity rows of A after
 /// the general rows. Infinite bounds are written as null.

@@ -71,7 +71,7 @@ PREDIK_INLINE KinematicTree<double> load_urdf_file(const std::string& path);
 
 // The definitions: here for header-only use, in libpredik (src/lib/urdf.cpp)
 // with PREDIK_SEPARATE_COMPILATION (predik/config.hpp).
-#if PREDIK_HEADER_DEFINITIONS
+#if !defined(PREDIK_SEPARATE_COMPILATION) || defined(PREDIK_DEFINE_URDF)
 #include <Eigen/Geometry>
 #include <console_bridge/console.h>
 #include <urdf_parser/urdf_parser.h>
@@ -159,7 +159,13 @@ class UrdfValidator {
   }
 
  private:
-  static std::string quoted(const std::string& s) { return "'" + urdf_excerpt(s) + "'"; }
+  static std::string quoted(const std::string& s) {
+    // appended piece by piece: `"'" + str + "'"` trips g++ 12's false -Wrestrict at -O3
+    std::string out(1, '\'');
+    out += urdf_excerpt(s);
+    out += '\'';
+    return out;
+  }
 
   /// Parses `count` whitespace-separated finite numbers of attribute `key`,
   /// each at most `max_magnitude` in magnitude.
@@ -479,4 +485,4 @@ PREDIK_INLINE KinematicTree<double> load_urdf_file(const std::string& path) {
 }
 
 }  // namespace predik
-#endif  // PREDIK_HEADER_DEFINITIONS
+#endif  // definitions

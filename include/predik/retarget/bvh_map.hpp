@@ -48,6 +48,15 @@
 #include "predik/retarget/driver.hpp"
 #include "predik/retarget/target_csv.hpp"
 
+#include "predik/config.hpp"
+// The non-template functions below are defined here for header-only use, and in
+// libpredik (src/lib/bvh.cpp) with PREDIK_SEPARATE_COMPILATION (predik/config.hpp).
+#if !defined(PREDIK_SEPARATE_COMPILATION) || defined(PREDIK_DEFINE_BVH_MAP)
+#define PREDIK_BVH_MAP_DEFINITIONS 1
+#else
+#define PREDIK_BVH_MAP_DEFINITIONS 0
+#endif
+
 namespace predik {
 
 /// Malformed map file, or a map that does not fit the skeleton / robot.
@@ -161,7 +170,9 @@ inline Eigen::Matrix3d rotation_between(const Eigen::Vector3d& u, const Eigen::V
 }  // namespace detail
 
 /// Parses a map file's text; `source` names it in messages ("file: key 'a.b': ...").
-inline HumanRobotMap parse_human_robot_map(const std::string& text, const std::string& source) {
+PREDIK_INLINE HumanRobotMap parse_human_robot_map(const std::string& text, const std::string& source)
+#if PREDIK_BVH_MAP_DEFINITIONS
+{
   nlohmann::json j;
   try {
     j = nlohmann::json::parse(text);
@@ -222,13 +233,21 @@ inline HumanRobotMap parse_human_robot_map(const std::string& text, const std::s
   }
   return m;
 }
+#else
+    ;
+#endif
 
-inline HumanRobotMap read_human_robot_map(const std::string& path) {
+PREDIK_INLINE HumanRobotMap read_human_robot_map(const std::string& path)
+#if PREDIK_BVH_MAP_DEFINITIONS
+{
   std::ifstream in(path, std::ios::binary);
   if (!in) throw BvhMapError("cannot open map file '" + path + "'");
   const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
   return parse_human_robot_map(text, path);
 }
+#else
+    ;
+#endif
 
 /// What the conversion found, per target frame (for the feasibility table).
 struct BvhTargetReport {
@@ -248,16 +267,24 @@ struct BvhTargets {
 };
 
 /// Robot rest pose used by the map: q = 0, clamped into the position limits.
-inline Eigen::VectorXd robot_rest_posture(const KinematicTree<double>& robot) {
+PREDIK_INLINE Eigen::VectorXd robot_rest_posture(const KinematicTree<double>& robot)
+#if PREDIK_BVH_MAP_DEFINITIONS
+{
   Eigen::VectorXd q = Eigen::VectorXd::Zero(robot.nv());
   const Eigen::VectorXd lo = robot.position_lower(), hi = robot.position_upper();
   for (Eigen::Index i = 0; i < q.size(); ++i) q[i] = std::clamp(q[i], lo[i], hi[i]);
   return q;
 }
+#else
+    ;
+#endif
 
 /// Converts a skeleton motion (read with its lengths in metres, i.e. with
 /// BvhOptions{map.length_unit}) into targets of the robot's frames.
-inline BvhTargets bvh_to_targets(const BvhMotion& bvh, const HumanRobotMap& map, const KinematicTree<double>& robot) {
+PREDIK_INLINE BvhTargets bvh_to_targets(const BvhMotion& bvh, const HumanRobotMap& map,
+                                        const KinematicTree<double>& robot)
+#if PREDIK_BVH_MAP_DEFINITIONS
+{
   const auto human = [&](const std::string& name, const std::string& key) {
     if (!bvh.has_joint(name))
       throw BvhMapError(map.source + ": key '" + key + "': the skeleton has no joint '" + name + "'");
@@ -386,16 +413,26 @@ inline BvhTargets bvh_to_targets(const BvhMotion& bvh, const HumanRobotMap& map,
   }
   return out;
 }
+#else
+    ;
+#endif
 
 /// Reads a map file and a BVH file (lengths in the map's unit) and maps the motion onto `robot`.
-inline BvhTargets read_bvh_targets(const std::string& bvh_path, const std::string& map_path,
-                                   const KinematicTree<double>& robot) {
+PREDIK_INLINE BvhTargets read_bvh_targets(const std::string& bvh_path, const std::string& map_path,
+                                          const KinematicTree<double>& robot)
+#if PREDIK_BVH_MAP_DEFINITIONS
+{
   const HumanRobotMap map = read_human_robot_map(map_path);
   return bvh_to_targets(read_bvh(bvh_path, BvhOptions{map.length_unit}), map, robot);
 }
+#else
+    ;
+#endif
 
 /// A readable table of the report (one line per target frame).
-inline std::string bvh_target_table(const BvhTargets& t) {
+PREDIK_INLINE std::string bvh_target_table(const BvhTargets& t)
+#if PREDIK_BVH_MAP_DEFINITIONS
+{
   std::ostringstream s;
   s.setf(std::ios::fixed);
   s << "| frame | human joint | scale | human / robot length (m) | max reach | frames >= 0.95 reach | frames > reach | "
@@ -411,5 +448,8 @@ inline std::string bvh_target_table(const BvhTargets& t) {
   }
   return s.str();
 }
+#else
+    ;
+#endif
 
 }  // namespace predik

@@ -38,6 +38,15 @@
 #include "predik/retarget/resample.hpp"
 #include "predik/trajectory/trajectory.hpp"
 
+#include "predik/config.hpp"
+// The non-template functions below are defined here for header-only use, and in
+// libpredik (src/lib/retarget.cpp) with PREDIK_SEPARATE_COMPILATION (predik/config.hpp).
+#if !defined(PREDIK_SEPARATE_COMPILATION) || defined(PREDIK_DEFINE_RETARGET)
+#define PREDIK_RETARGET_DEFINITIONS 1
+#else
+#define PREDIK_RETARGET_DEFINITIONS 0
+#endif
+
 namespace predik {
 
 enum class RetargetMethod { standard, newmark, bspline };
@@ -294,8 +303,10 @@ void run_method(const KinematicTree<double>& model, const ResampledMotion& targe
 /// Retargets `targets` (resampled at o.dt) onto `model`. Throws
 /// std::invalid_argument naming a target frame the robot does not have, or a
 /// time step that differs from o.dt.
-inline RetargetResult retarget(const KinematicTree<double>& model, const ResampledMotion& targets,
-                               const RetargetOptions& o) {
+PREDIK_INLINE RetargetResult retarget(const KinematicTree<double>& model, const ResampledMotion& targets,
+                                      const RetargetOptions& o)
+#if PREDIK_RETARGET_DEFINITIONS
+{
   if (targets.t.size() < 2) throw std::invalid_argument("retarget: fewer than 2 target samples");
   if (model.nv() == 0) throw std::invalid_argument("retarget: the robot has no moving joint");
   if (!(o.pre_roll >= 0 && o.pre_roll / o.dt <= 1e9))
@@ -370,6 +381,9 @@ inline RetargetResult retarget(const KinematicTree<double>& model, const Resampl
   }
   return r;
 }
+#else
+    ;
+#endif
 
 /// Figures of merit of a run (see docs/retargeting.md).
 struct RetargetMetrics {
@@ -404,8 +418,10 @@ struct RetargetMetrics {
 /// 1e-9 rad/s at limits of about 3 rad/s.
 inline constexpr double retarget_limit_tolerance = 1e-8;
 
-inline RetargetMetrics compute_metrics(const RetargetResult& r, double dt,
-                                       double limit_tolerance = retarget_limit_tolerance) {
+PREDIK_INLINE RetargetMetrics compute_metrics(const RetargetResult& r, double dt,
+                                              double limit_tolerance = retarget_limit_tolerance)
+#if PREDIK_RETARGET_DEFINITIONS
+{
   RetargetMetrics m;
   m.limit_tolerance = limit_tolerance;
   const Eigen::Index rows = r.q.rows(), n = r.q.cols();
@@ -454,9 +470,14 @@ inline RetargetMetrics compute_metrics(const RetargetResult& r, double dt,
   }
   return m;
 }
+#else
+    ;
+#endif
 
 /// Markdown lines for metrics.md: the limit tolerance and the failed steps of a run.
-inline std::string retarget_failure_notes(const RetargetResult& r, const RetargetMetrics& m) {
+PREDIK_INLINE std::string retarget_failure_notes(const RetargetResult& r, const RetargetMetrics& m)
+#if PREDIK_RETARGET_DEFINITIONS
+{
   std::ostringstream s;
   s << "\nLimit checks: a (joint, instant) counts as a violation beyond " << m.limit_tolerance
     << " (1 + |limit|), 10x the QP solver's feasibility tolerance (its bounds are on the QP's own variables).\n";
@@ -471,9 +492,14 @@ inline std::string retarget_failure_notes(const RetargetResult& r, const Retarge
       << " |\n";
   return s.str();
 }
+#else
+    ;
+#endif
 
 /// Writes `t`, then per joint NAME.q, NAME.dq, NAME.ddq.
-inline void write_joints_csv(const std::string& path, const RetargetResult& r) {
+PREDIK_INLINE void write_joints_csv(const std::string& path, const RetargetResult& r)
+#if PREDIK_RETARGET_DEFINITIONS
+{
   std::ofstream out(path);
   if (!out) throw std::runtime_error("cannot write '" + path + "'");
   out << "t";
@@ -487,9 +513,14 @@ inline void write_joints_csv(const std::string& path, const RetargetResult& r) {
   }
   if (!out) throw std::runtime_error("error while writing '" + path + "'");
 }
+#else
+    ;
+#endif
 
 /// Writes `t`, then per task frame F.pos_err (m), F.rot_err (rad).
-inline void write_errors_csv(const std::string& path, const RetargetResult& r) {
+PREDIK_INLINE void write_errors_csv(const std::string& path, const RetargetResult& r)
+#if PREDIK_RETARGET_DEFINITIONS
+{
   std::ofstream out(path);
   if (!out) throw std::runtime_error("cannot write '" + path + "'");
   out << "t";
@@ -504,5 +535,8 @@ inline void write_errors_csv(const std::string& path, const RetargetResult& r) {
   }
   if (!out) throw std::runtime_error("error while writing '" + path + "'");
 }
+#else
+    ;
+#endif
 
 }  // namespace predik

@@ -31,6 +31,15 @@
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 
+#include "predik/config.hpp"
+// The non-template functions below are defined here for header-only use, and in
+// libpredik (src/lib/retarget_io.cpp) with PREDIK_SEPARATE_COMPILATION (predik/config.hpp).
+#if !defined(PREDIK_SEPARATE_COMPILATION) || defined(PREDIK_DEFINE_TARGET_CSV)
+#define PREDIK_TARGET_CSV_DEFINITIONS 1
+#else
+#define PREDIK_TARGET_CSV_DEFINITIONS 0
+#endif
+
 namespace predik {
 
 /// Thrown for any malformed target-motion input (setup time, never in a loop).
@@ -144,8 +153,10 @@ inline double parse_field(std::string_view field, const std::string& source, std
 /// Reads a target motion from a stream; `source` names it in messages.
 /// Non-unit quaternions are normalized; beyond `options.unit_tolerance` a
 /// warning naming line and frame goes to `warnings` (if not null).
-inline TargetMotion parse_target_csv(std::istream& in, const std::string& source, std::ostream* warnings = &std::cerr,
-                                     const TargetCsvOptions& options = {}) {
+PREDIK_INLINE TargetMotion parse_target_csv(std::istream& in, const std::string& source,
+                                            std::ostream* warnings = &std::cerr, const TargetCsvOptions& options = {})
+#if PREDIK_TARGET_CSV_DEFINITIONS
+{
   TargetMotion motion;
   std::string line;
   std::size_t line_no = 0;
@@ -266,10 +277,15 @@ inline TargetMotion parse_target_csv(std::istream& in, const std::string& source
     throw TargetCsvError(source + ": " + std::to_string(motion.t.size()) + " sample(s); at least 2 are needed");
   return motion;
 }
+#else
+    ;
+#endif
 
 /// Reads a target-motion CSV file (see parse_target_csv).
-inline TargetMotion read_target_csv(const std::string& path, std::ostream* warnings = &std::cerr,
-                                    const TargetCsvOptions& options = {}) {
+PREDIK_INLINE TargetMotion read_target_csv(const std::string& path, std::ostream* warnings = &std::cerr,
+                                           const TargetCsvOptions& options = {})
+#if PREDIK_TARGET_CSV_DEFINITIONS
+{
   std::error_code ec;
   if (std::filesystem::is_directory(path, ec))
     throw TargetCsvError("cannot read target CSV '" + path + "': it is a directory");
@@ -277,10 +293,15 @@ inline TargetMotion read_target_csv(const std::string& path, std::ostream* warni
   if (!in) throw TargetCsvError("cannot open target CSV '" + path + "'");
   return parse_target_csv(in, path, warnings, options);
 }
+#else
+    ;
+#endif
 
 /// Writes a target motion in the format read by parse_target_csv (17
 /// significant digits, so a round trip is exact).
-inline void write_target_csv(std::ostream& out, const TargetMotion& motion) {
+PREDIK_INLINE void write_target_csv(std::ostream& out, const TargetMotion& motion)
+#if PREDIK_TARGET_CSV_DEFINITIONS
+{
   out << "t";
   for (const std::string& name : motion.frames)
     for (int i = 0; i < 7; ++i) out << ',' << name << '.' << detail::pose_suffix(i);
@@ -295,12 +316,20 @@ inline void write_target_csv(std::ostream& out, const TargetMotion& motion) {
     out << '\n';
   }
 }
+#else
+    ;
+#endif
 
-inline void write_target_csv(const std::string& path, const TargetMotion& motion) {
+PREDIK_INLINE void write_target_csv(const std::string& path, const TargetMotion& motion)
+#if PREDIK_TARGET_CSV_DEFINITIONS
+{
   std::ofstream out(path);
   if (!out) throw TargetCsvError("cannot write target CSV '" + path + "'");
   write_target_csv(out, motion);
   if (!out) throw TargetCsvError("error while writing target CSV '" + path + "'");
 }
+#else
+    ;
+#endif
 
 }  // namespace predik
