@@ -8,10 +8,11 @@ test_human_clip = executable('test_human_clip', 'test_human_clip.cpp',
   link_with: test_main, dependencies: test_deps, cpp_args: test_args)
 test('human_clip', test_human_clip, suite: 'io')
 
-# the human-to-robot map (needs urdfdom for the robots, nlohmann-json for the map files)
+# the human-to-robot map (needs urdfdom for the robots, nlohmann-json for the map files);
+# this and the failed-step test link the compiled part (predik/config.hpp)
 if urdfdom_dep.found()
   test_bvh_map = executable('test_bvh_map', 'test_bvh_map.cpp',
-    link_with: test_main, dependencies: [test_deps, predik_urdf_dep, dependency('nlohmann_json')], cpp_args: test_args)
+    link_with: test_main, dependencies: [test_deps, predik_lib_dep, dependency('nlohmann_json')], cpp_args: test_args)
   test('bvh_map', test_bvh_map, suite: 'io')
 endif
 
@@ -36,6 +37,6 @@ endif
 # retargeting with failing IK steps: braking within the limits, listed failures, replayable QP files
 if urdfdom_dep.found()
   test_retarget_failures = executable('test_retarget_failures', 'test_retarget_failures.cpp',
-    link_with: test_main, dependencies: [test_deps, predik_urdf_dep, dependency('nlohmann_json')], cpp_args: test_args)
+    link_with: test_main, dependencies: [test_deps, predik_lib_dep, dependency('nlohmann_json')], cpp_args: test_args)
   test('retarget_failures', test_retarget_failures, suite: 'io', timeout: 300)
 endif

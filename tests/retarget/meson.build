@@ -34,7 +34,7 @@ endif
 # hostile input: the readers, the valve demo, the driver and the metrics
 if urdfdom_dep.found()
   test_retarget_hostile = executable('test_retarget_hostile', 'test_hostile_input.cpp',
-    link_with: test_main, dependencies: [test_deps, predik_urdf_dep], cpp_args: test_args)
+    link_with: test_main, dependencies: [test_deps, predik_lib_dep], cpp_args: test_args)
   test('retarget_hostile', test_retarget_hostile, suite: 'retarget')
 endif
 # each refused before any work, with one 'predik: error:' line naming the option or file (exit 1)
