@@ -13,7 +13,7 @@ test_qp_guess = executable('test_qp_guess', 'test_qp_warm_guess.cpp',
 test('qp_guess', test_qp_guess, suite: 'qp', timeout: 300)
 
 if nlopt_dep.found()
-  test_qp = executable('test_qp', 'test_qp_random.cpp', 'test_qp_reference.cpp',
+  test_qp = executable('test_qp', 'test_qp_random.cpp', 'test_qp_invalid.cpp', 'test_qp_reference.cpp',
     link_with: test_main, dependencies: test_deps + [predik_lib_dep, qp_json_dep], cpp_args: test_args)
   test('qp', test_qp, suite: 'qp', timeout: 300)
 endif
