@@ -50,10 +50,47 @@ void BM_planar_newmark(benchmark::State& s) {
   planar_step(s, p4::Method::newmark, NewmarkBeta<>(0.005, 0.5, 11.0 / 12.0));
 }
 void BM_planar_bspline(benchmark::State& s) { planar_step(s, p4::Method::bspline, CubicBSpline<5, 8>(0.005, 0.02)); }
+/// The planar task as a callable type of its own (for the static path).
+struct PlanarCircle {
+  p4::Reference ref;
+  void operator()(const double& t, TaskReference<double>& out) const {
+    out.pose.R.setIdentity();
+    out.pose.p << ref.position(t), 0.0;
+    out.velocity.setZero();
+    out.velocity.segment<2>(3) = ref.velocity(t);
+  }
+};
+
+/// The planar B-spline step on the static path (same problem as BM_planar_bspline).
+void BM_planar_static_bspline(benchmark::State& state) {
+  const p4::Chain chain = p4::make_chain();
+  p4::Options o;
+  const PlanarCircle c{p4::Reference(p4::tip_position(chain, p4::initial_q()))};
+  PredictiveIK ik(
+      chain, CubicBSpline<5, 8>(0.005, 0.02),
+      tasks(PositionTask<PlanarCircle, axes::xy>{.frame = "tip", .reference = c, .gain = o.K, .weight = o.lambda}),
+      {.velocity_weight = o.w_vel, .acceleration_weight = o.w_acc});
+  ik.solver().settings().tolerance = o.solver_tolerance;
+  ik.reset(0.0, p4::initial_q());
+  int k = 0;
+  for (auto _ : state) {
+    if (k == o.steps) {
+      state.PauseTiming();
+      ik.reset(0.0, p4::initial_q());
+      k = 0;
+      state.ResumeTiming();
+    }
+    auto r = ik.step();
+    benchmark::DoNotOptimize(r);
+    ++k;
+  }
+}
+
 BENCHMARK(BM_planar_standard);
 BENCHMARK(BM_planar_explicit);
 BENCHMARK(BM_planar_newmark);
 BENCHMARK(BM_planar_bspline);
+BENCHMARK(BM_planar_static_bspline);
 
 /// The whole 800-step run (IK built once outside the loop, reset inside).
 void BM_planar_run_newmark(benchmark::State& state) {
@@ -97,8 +134,9 @@ Eigen::Matrix<double, 7, 1> panda_q0() {
   return (Eigen::Matrix<double, 7, 1>() << 0.0, -0.3, 0.0, -2.2, 0.0, 2.0, 0.785).finished();
 }
 
-/// A circle of radius 0.1 m in the y-z plane around the start pose, with a slow roll about the world z axis.
 /// q0 for a model with nv >= 7 (the URDF model also has the two finger coordinates, left at 0).
+const PandaChain& panda_chain();
+
 template <class Model>
 Eigen::VectorXd panda_start(const Model& model) {
   Eigen::VectorXd q = Eigen::VectorXd::Zero(model.nv());
@@ -106,20 +144,51 @@ Eigen::VectorXd panda_start(const Model& model) {
   return q;
 }
 
+/// A circle of radius 0.1 m in the y-z plane around the start pose, with a slow roll about the world z axis.
+struct PandaCircle {
+  Transform<double> start;
+  void operator()(const double& t, TaskReference<double>& out) const {
+    const double w = 1.0, r = 0.1, wz = 0.3;
+    out.pose.p = start.p + Eigen::Vector3d(0, r * std::sin(w * t), r * (std::cos(w * t) - 1));
+    out.pose.R = Eigen::AngleAxisd(0.2 * std::sin(wz * t), Eigen::Vector3d::UnitZ()).toRotationMatrix() * start.R;
+    out.velocity << 0, 0, 0.2 * wz * std::cos(wz * t), 0, r * w * std::cos(w * t), -r * w * std::sin(w * t);
+  }
+};
+
 template <class Model>
-Task<double> panda_task(const Model& model) {
+PandaCircle panda_circle(const Model& model) {
   typename Model::Data d(model);
   forward_kinematics(model, d, typename Model::Vector(panda_start(model)));
-  const Transform<double> start = frame_placement(model, d, model.frame_index("panda_link8"));
-  return Task<double>(
-      "panda_link8", TaskKind::pose,
-      [start](const double& t, TaskReference<double>& out) {
-        const double w = 1.0, r = 0.1, wz = 0.3;
-        out.pose.p = start.p + Eigen::Vector3d(0, r * std::sin(w * t), r * (std::cos(w * t) - 1));
-        out.pose.R = Eigen::AngleAxisd(0.2 * std::sin(wz * t), Eigen::Vector3d::UnitZ()).toRotationMatrix() * start.R;
-        out.velocity << 0, 0, 0.2 * wz * std::cos(wz * t), 0, r * w * std::cos(w * t), -r * w * std::sin(w * t);
-      },
-      10.0, 1000.0);
+  return PandaCircle{frame_placement(model, d, model.frame_index("panda_link8"))};
+}
+
+template <class Model>
+Task<double> panda_task(const Model& model) {
+  return Task<double>("panda_link8", TaskKind::pose, panda_circle(model), 10.0, 1000.0);
+}
+
+/// The same step on the static path: a TaskSet with the callable's own type, fixed-size QP and solver.
+template <class Param>
+void panda_static_step(benchmark::State& state, Param param) {
+  const auto& model = panda_chain();
+  PredictiveIK ik(model, param, tasks(PoseTask{.frame = "panda_link8", .reference = panda_circle(model)}),
+                  {.velocity_weight = 1e-3, .acceleration_weight = 1e-4});
+  const Eigen::Matrix<double, 7, 1> q0 = panda_q0();
+  ik.reset(0.0, q0);
+  int k = 0, failures = 0;
+  for (auto _ : state) {
+    if (k == 2000) {
+      state.PauseTiming();
+      ik.reset(0.0, q0);
+      k = 0;
+      state.ResumeTiming();
+    }
+    auto r = ik.step();
+    failures += r.status == QpStatus::optimal ? 0 : 1;
+    benchmark::DoNotOptimize(r);
+    ++k;
+  }
+  state.counters["failures"] = failures;
 }
 
 template <class Model, class Param>
@@ -167,10 +236,14 @@ void BM_panda_chain_bspline(benchmark::State& s) {
 void BM_panda_chain_bspline_eliminated(benchmark::State& s) {
   panda_step(s, panda_chain(), CubicBSpline<5, 8>(0.005, 0.02), true);
 }
+void BM_panda_static_newmark(benchmark::State& s) { panda_static_step(s, NewmarkBeta<>(0.005, 0.5, 11.0 / 12.0)); }
+void BM_panda_static_bspline(benchmark::State& s) { panda_static_step(s, CubicBSpline<5, 8>(0.005, 0.02)); }
 BENCHMARK(BM_panda_chain_newmark);
 BENCHMARK(BM_panda_chain_newmark_eliminated);
+BENCHMARK(BM_panda_static_newmark);
 BENCHMARK(BM_panda_chain_bspline);
 BENCHMARK(BM_panda_chain_bspline_eliminated);
+BENCHMARK(BM_panda_static_bspline);
 
 #ifdef PREDIK_BENCH_URDF
 const KinematicTree<double>& panda_tree() {

@@ -1,5 +1,5 @@
 # numbered examples, compiled by the build (and run as tests, so they cannot rot)
-foreach ex : ['01_forward_kinematics', '02_jacobian_derivatives']
+foreach ex : ['01_forward_kinematics', '02_jacobian_derivatives', '03_predictive_ik', '06_bspline_jerk']
   exe = executable(ex, ex + '.cpp', dependencies: predik_dep)
   test('example_' + ex, exe, suite: 'examples')
 endforeach
@@ -7,4 +7,8 @@ if urdfdom_dep.found()
   # links the compiled part of predik (predik/config.hpp)
   exe = executable('04_urdf_pose_ik', '04_urdf_pose_ik.cpp', dependencies: predik_lib_dep)
   test('example_04_urdf_pose_ik', exe, args: [robots_dir / 'panda.urdf'], suite: 'examples')
+endif
+if nlopt_dep.found()
+  exe = executable('05_swap_solver', '05_swap_solver.cpp', dependencies: predik_nlopt_dep)
+  test('example_05_swap_solver', exe, suite: 'examples')
 endif

@@ -35,3 +35,15 @@ inline Panda make_panda() {
 }
 
 }  // namespace examples
+
+namespace examples {
+
+/// world_T_frame of a chain at q (for setting up a target).
+template <class Chain, class Q>
+predik::Transform<double> placement(const Chain& chain, const Q& q, const char* frame) {
+  typename Chain::Data data(chain);
+  predik::forward_kinematics(chain, data, typename Chain::Vector(q));
+  return predik::frame_placement(chain, data, chain.frame_index(frame));
+}
+
+}  // namespace examples

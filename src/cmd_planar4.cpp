@@ -145,17 +145,18 @@ void plot_comparison(const std::string& dir, const std::vector<Method>& methods)
 
 std::string metrics_header() {
   return "| method | max \\|e\\| for t >= 2 s (m) | max \\|e\\| for 2 s <= t <= 3.9 s (m) | max \\|e\\| (m) | TV of "
-         "qdot (rad/s) | sign changes of dqdot | RMS qddot (rad/s^2) | peak \\|qddot\\| (rad/s^2) | max \\|qdot\\| "
-         "(rad/s) | median step (us) | status |\n"
-         "|---|---|---|---|---|---|---|---|---|---|---|\n";
+         "qdot (rad/s) | sign changes of dqdot | RMS qddot (rad/s^2) | peak \\|qddot\\| (rad/s^2) | RMS jerk "
+         "(rad/s^3) | peak \\|jerk\\| (rad/s^3) | max \\|qdot\\| (rad/s) | median step (us) | status |\n"
+         "|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
 }
 
 std::string metrics_row(const std::string& label, const Run& r, const Metrics& m) {
   std::string status(to_string(r.status));
   if (r.failed_step >= 0) status += fmt::format(" at step {}", r.failed_step);
-  return fmt::format("| {} | {:.4g} | {:.4g} | {:.4g} | {:.4g} | {} | {:.4g} | {:.4g} | {:.6f} | {:.1f} | {} |\n",
-                     label, m.max_error_after_2s, m.max_error_mid, m.max_error, m.velocity_tv, m.velocity_sign_changes,
-                     m.acc_rms, m.acc_peak, m.max_velocity, m.median_step_us, status);
+  return fmt::format(
+      "| {} | {:.4g} | {:.4g} | {:.4g} | {:.4g} | {} | {:.4g} | {:.4g} | {:.4g} | {:.4g} | {:.6f} | {:.1f} | {} |\n",
+      label, m.max_error_after_2s, m.max_error_mid, m.max_error, m.velocity_tv, m.velocity_sign_changes, m.acc_rms,
+      m.acc_peak, m.jerk_rms, m.jerk_peak, m.max_velocity, m.median_step_us, status);
 }
 
 void run_main(const Args& a) {
@@ -171,8 +172,10 @@ void run_main(const Args& a) {
   std::string md = "# planar4 metrics\n\n";
   md += fmt::format(
       "Parameters (defaults unless overridden): K = {:g}, lambda = {:g}, Q_qdot = {:g} I, Q_qddot = {:g} I, "
-      "beta = {:g}, gamma = {:g}, N_B = 5, h = {:g} s, N = 8, dt = {:g} s, {} steps.\n\n",
-      a.o.K, a.o.lambda, a.o.w_vel, a.o.w_acc, a.o.beta, a.o.gamma, a.o.h, a.o.dt, a.o.steps);
+      "Q_qdddot = {:g} I, jerk limit {:g} rad/s^3, beta = {:g}, gamma = {:g}, N_B = 5, h = {:g} s, N = 8, dt = {:g} s, "
+      "{} steps.\n\n",
+      a.o.K, a.o.lambda, a.o.w_vel, a.o.w_acc, a.o.w_jerk, a.o.jerk_limit, a.o.beta, a.o.gamma, a.o.h, a.o.dt,
+      a.o.steps);
   md += metrics_header();
   std::string failures;
   for (Method m : methods) {
@@ -186,10 +189,10 @@ void run_main(const Args& a) {
     plot_method(a.out, m, a.o);
     md += metrics_row(method_name(m), r, mt);
     std::printf(
-        "%-9s max|e|(t>=2s) = %.4g m, TV(qdot) = %.4g, RMS qddot = %.4g, peak |qddot| = %.4g, max|qdot| = %.6f, median "
-        "step = %.1f us%s\n",
-        method_name(m), mt.max_error_after_2s, mt.velocity_tv, mt.acc_rms, mt.acc_peak, mt.max_velocity,
-        mt.median_step_us,
+        "%-9s max|e|(t>=2s) = %.4g m, TV(qdot) = %.4g, RMS qddot = %.4g, peak |qddot| = %.4g, RMS jerk = %.4g, peak "
+        "|jerk| = %.4g, max|qdot| = %.6f, median step = %.1f us%s\n",
+        method_name(m), mt.max_error_after_2s, mt.velocity_tv, mt.acc_rms, mt.acc_peak, mt.jerk_rms, mt.jerk_peak,
+        mt.max_velocity, mt.median_step_us,
         r.status == QpStatus::optimal ? "" : (" [" + std::string(to_string(r.status)) + "]").c_str());
   }
   if (methods.size() > 1) plot_comparison(a.out, methods);
@@ -375,6 +378,8 @@ void add_planar4_command(Command app) {
   sub.option("--lambda", args->o.lambda, "slack weight lambda, default 1000");
   sub.option("--w-vel", args->o.w_vel, "Q_qdot = w I, default 1e-3");
   sub.option("--w-acc", args->o.w_acc, "Q_qddot = w I, default 1e-4");
+  sub.option("--w-jerk", args->o.w_jerk, "Q_qdddot = w I (jerk weight; not for the standard method), default 0");
+  sub.option("--jerk-limit", args->o.jerk_limit, "joint jerk limit at every predicted instant (rad/s^3), default none");
   sub.option("--beta", args->o.beta, "Newmark beta, default 1/2");
   sub.option("--gamma", args->o.gamma, "Newmark gamma, default 11/12");
   sub.callback([args] {
@@ -388,6 +393,9 @@ void add_planar4_command(Command app) {
     in_range(a.o.K, "--K", 0, 1e4, false);
     in_range(a.o.w_vel, "--w-vel", 0, 1e6, false);
     in_range(a.o.w_acc, "--w-acc", 0, 1e6, false);
+    in_range(a.o.w_jerk, "--w-jerk", 0, 1e6, false);
+    if (!(a.o.jerk_limit > 0))
+      throw Error("planar4: --jerk-limit " + fmt::format("{:g}", a.o.jerk_limit) + ": must be > 0");
     in_range(a.o.beta, "--beta", 0, 10, false);
     in_range(a.o.gamma, "--gamma", 0, 10, true);
     if (!a.study.empty()) {

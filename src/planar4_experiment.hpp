@@ -9,6 +9,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <limits>
 #include <numbers>
 #include <optional>
 #include <string>
@@ -53,6 +54,8 @@ struct Options {
   double lambda = 1000.0;
   double w_vel = 1e-3;  ///< Q_qdot = w_vel I
   double w_acc = 1e-4;  ///< Q_qddot = w_acc I (not used by the standard method)
+  double w_jerk = 0.0;  ///< Q_qdddot = w_jerk I (not used by the standard method)
+  double jerk_limit = std::numeric_limits<double>::infinity();  ///< |qdddot| limit at every predicted instant
   double beta = 0.5;
   double gamma = 11.0 / 12.0;
   double h = 0.02;  ///< B-spline knot spacing (N_B = 5, N = 8 are compile-time)
@@ -131,6 +134,8 @@ struct Metrics {
   double velocity_tv = 0;         ///< sum_k sum_i |qdot_{k+1,i} - qdot_{k,i}| (qdot_0 = 0)
   double acc_rms = 0;             ///< sqrt(mean over rows and joints of qddot^2)
   double acc_peak = 0;            ///< max over rows and joints of |qddot|
+  double jerk_rms = 0;            ///< sqrt(mean over rows and joints of ((qddot_{k+1} - qddot_k) / dt)^2), qddot_0 = 0
+  double jerk_peak = 0;           ///< max over rows and joints of |qddot_{k+1} - qddot_k| / dt
   double max_velocity = 0;        ///< max over rows and joints of |qdot|
   double median_step_us = 0;
   int velocity_sign_changes = 0;  ///< sign changes of qdot_{k+1,i} - qdot_{k,i} (chattering), summed over joints
@@ -162,6 +167,8 @@ PredictiveIK<Chain, Param, Solver> make_ik(Method method, const Chain& chain, Pa
   s.eliminate_slack = o.eliminate_slack;
   s.velocity_weight = Eigen::VectorXd::Constant(4, o.w_vel);
   s.acceleration_weight = Eigen::VectorXd::Constant(4, method == Method::standard ? 0.0 : o.w_acc);
+  s.jerk_weight = method == Method::standard ? 0.0 : o.w_jerk;
+  s.jerk_limit = o.jerk_limit;
   IK ik(chain, std::move(param), {make_task(chain, o)}, s);
   ik.solver().settings().tolerance = o.solver_tolerance;
   ik.reset(0.0, initial_q(), Vec4::Zero(), Vec4::Zero());
@@ -228,8 +235,14 @@ inline Metrics metrics(const Run& run) {
   Metrics m;
   Vec4 prev = Vec4::Zero();
   Vec4 prev_diff = Vec4::Zero();
-  double acc2 = 0;
+  double acc2 = 0, jerk2 = 0;
+  Vec4 prev_acc = Vec4::Zero();
+  const double dt = run.rows.size() > 1 ? run.rows[1].t - run.rows[0].t : 1.0;
   for (const Row& r : run.rows) {
+    const Vec4 jerk = (r.ddq - prev_acc) / dt;
+    prev_acc = r.ddq;
+    jerk2 += jerk.squaredNorm();
+    m.jerk_peak = std::max(m.jerk_peak, jerk.cwiseAbs().maxCoeff());
     const double en = r.e.norm();
     m.max_error = std::max(m.max_error, en);
     if (r.t >= 2.0 - 1e-12) m.max_error_after_2s = std::max(m.max_error_after_2s, en);
@@ -246,6 +259,7 @@ inline Metrics metrics(const Run& run) {
     m.max_velocity = std::max(m.max_velocity, r.dq.cwiseAbs().maxCoeff());
   }
   if (!run.rows.empty()) m.acc_rms = std::sqrt(acc2 / (4.0 * double(run.rows.size())));
+  if (!run.rows.empty()) m.jerk_rms = std::sqrt(jerk2 / (4.0 * double(run.rows.size())));
   if (!run.step_seconds.empty()) {
     std::vector<double> s = run.step_seconds;
     std::nth_element(s.begin(), s.begin() + std::ptrdiff_t(s.size() / 2), s.end());

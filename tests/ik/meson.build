@@ -40,6 +40,16 @@ test('ik_noalloc',
     include_directories: ik_src_inc,
     link_with: test_main, dependencies: test_deps, cpp_args: test_args),
   suite: 'ik', timeout: 300)
+test('ik_static',
+  executable('test_ik_static', 'test_ik_static.cpp',
+    override_options: ik_fast_build,
+    link_with: test_main, dependencies: test_deps, cpp_args: test_args),
+  suite: 'ik', timeout: 300)
+test('ik_jerk',
+  executable('test_ik_jerk', 'test_ik_jerk.cpp',
+    override_options: ik_fast_build,
+    link_with: test_main, dependencies: test_deps, cpp_args: test_args),
+  suite: 'ik', timeout: 300)
 
 # `predik planar4`: an option out of its stated range is one 'predik: error:' line naming it (exit 1)
 if get_option('cli') and is_variable('check_cli_kinematics')

@@ -33,7 +33,7 @@ TEST_CASE("a failed QP is a status: the state is not advanced, the QP can be wri
     CHECK((ik.state().dq - dq).norm() == 0.0);
     CHECK(ik.state().ddq.allFinite());
     const std::string path = std::string("ik_failed_qp_") + name + ".json";
-    ik.write_problem_json(path);
+    write_qp_json(path, ik.problem());
     const auto& p = ik.problem();
     if (box_infeasible) {
       // lb > ub: the IK reports infeasible without calling the solver; read_qp_json rightly

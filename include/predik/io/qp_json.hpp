@@ -10,7 +10,8 @@
 /// infinite bound; so is any |value| >= 1e20 (the Maros-Meszaros convention).
 /// Unknown keys are ignored. Variable bounds are rows of A with one nonzero; the
 /// reader can turn them into QpProblem::lb / ub (`rows_to_bounds`) or keep them.
-/// The writer emits bounds as identity rows of A, so a QpProblem round-trips.
+/// The writer (qp_json_write.hpp, dependency-free) emits bounds as identity rows of A,
+/// so a QpProblem round-trips.
 ///
 /// Malformed input throws std::runtime_error naming the source and the key/index
 /// (also for a JSON syntax error or a number that overflows a double, e.g.
@@ -28,6 +29,7 @@
 #include <string>
 #include <vector>
 
+#include "predik/io/qp_json_write.hpp"
 #include "predik/qp/problem.hpp"
 
 #include "predik/config.hpp"
@@ -351,16 +353,6 @@ nlohmann::json qp_to_json(const QpProblem<Scalar, N, M>& p, double r = 0.0, cons
   j["l"] = l;
   j["u"] = u;
   return j;
-}
-
-/// Writes `p` to `path` (e.g. a failed IK QP, to replay with `predik qp`).
-template <class Scalar, int N, int M>
-void write_qp_json(const std::string& path, const QpProblem<Scalar, N, M>& p, double r = 0.0,
-                   const std::string& name = "") {
-  std::ofstream out(path);
-  if (!out) throw std::runtime_error(path + ": cannot open file for writing");
-  out << qp_to_json(p, r, name).dump(1) << '\n';
-  if (!out) throw std::runtime_error(path + ": write failed");
 }
 
 }  // namespace predik

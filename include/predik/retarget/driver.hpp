@@ -33,6 +33,7 @@
 #include <Eigen/Core>
 
 #include "predik/ik/predictive_ik.hpp"
+#include "predik/io/qp_json_write.hpp"
 #include "predik/multibody/kinematic_tree.hpp"
 #include "predik/qp/active_set.hpp"
 #include "predik/retarget/resample.hpp"
@@ -272,7 +273,7 @@ void run_method(const KinematicTree<double>& model, const ResampledMotion& targe
       const bool report = static_cast<int>(r.failures.size()) < o.failure_files;
       if (report && !o.failure_dir.empty()) {
         failure.qp_file = o.failure_dir + "/failed_qp_" + to_string(o.method) + "_" + std::to_string(k) + ".json";
-        ik.write_problem_json(failure.qp_file);
+        write_qp_json(failure.qp_file, ik.problem());
       }
       if (report && o.failure_warnings)
         std::fprintf(stderr,

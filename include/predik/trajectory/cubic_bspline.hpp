@@ -4,6 +4,7 @@
 ///
 ///   q(t) = sum_{i=1..NB} b_pos((t - t_0)/h - i + 2) c_i,
 ///   qdot(t) = (1/h) sum b_vel(.) c_i,  qddot(t) = (1/h^2) sum b_acc(.) c_i,
+///   qdddot(t) = (1/h^3) sum b_jerk(.) c_i (left limit at the knots),
 ///
 /// with b_vel = d b_pos / d tau (sign fixed). At t = t_0 the bases 1..3 take
 /// (1/6, 2/3, 1/6), (-1/2, 0, 1/2) and (1, -2, 1), so (q_0, qdot_0, qddot_0) fix
@@ -22,12 +23,26 @@
 
 namespace predik {
 
-/// Cubic B-spline basis of Eq. 12 (Order 0), its first (Eq. 17, sign corrected)
-/// and second (Eq. 18) derivatives with respect to tau.
+/// Cubic B-spline basis of Eq. 12 (Order 0), its first (Eq. 17, sign corrected),
+/// second (Eq. 18) and third derivatives with respect to tau. The third
+/// derivative is piecewise constant (1, -3, 3, -1 on the four unit intervals of
+/// the support) and jumps at the integers: there it takes the left limit, the
+/// value on (k - 1, k], with tau within 1e-9 of an integer taken as that integer.
 template <int Order, class Scalar>
 Scalar cubic_bspline_basis(const Scalar& tau) {
-  static_assert(Order >= 0 && Order <= 2, "cubic_bspline_basis: Order 0, 1 or 2");
+  static_assert(Order >= 0 && Order <= 3, "cubic_bspline_basis: Order 0, 1, 2 or 3");
   using std::abs;
+  if constexpr (Order == 3) {
+    using std::ceil;
+    using std::round;
+    const Scalar r = round(tau);
+    const Scalar k = abs(tau - r) < Scalar(1e-9) ? r : ceil(tau);  // tau in (k - 1, k]
+    if (k == Scalar(-1)) return Scalar(1);
+    if (k == Scalar(0)) return Scalar(-3);
+    if (k == Scalar(1)) return Scalar(3);
+    if (k == Scalar(2)) return Scalar(-1);
+    return Scalar(0);
+  }
   const Scalar a = abs(tau);
   const Scalar s = tau < Scalar(0) ? Scalar(-1) : Scalar(1);
   const Scalar two_m = Scalar(2) - a;
@@ -71,6 +86,7 @@ struct CubicBSpline : LinearMap<Scalar_, N, NB - 3> {
       fill_row(this->position, j, t, 0, Scalar(1), bc);
       fill_row(this->velocity, j, t, 1, Scalar(1) / h_, bc);
       fill_row(this->acceleration, j, t, 2, Scalar(1) / (h_ * h_), bc);
+      fill_row(this->jerk, j, t, 3, Scalar(1) / (h_ * h_ * h_), bc);
     }
   }
 
@@ -113,7 +129,8 @@ struct CubicBSpline : LinearMap<Scalar_, N, NB - 3> {
       const Scalar tau = t / h - Scalar(i) + Scalar(2);
       const Scalar b = scale * (order == 0   ? cubic_bspline_basis<0>(tau)
                                 : order == 1 ? cubic_bspline_basis<1>(tau)
-                                             : cubic_bspline_basis<2>(tau));
+                                : order == 2 ? cubic_bspline_basis<2>(tau)
+                                             : cubic_bspline_basis<3>(tau));
       if (i <= 3)
         m.E.row(j) += b * bc.row(i - 1);
       else

@@ -20,6 +20,7 @@ struct Euler : LinearMap<Scalar, 1, 1> {
     this->acceleration.C(0, 0) = Scalar(1) / dt_;
     this->acceleration.E(0, 1) = Scalar(-1) / dt_;
     this->times[0] = InstantTimes<Scalar>{Scalar(0), Scalar(0), Scalar(0)};
+    this->set_jerk_from_acceleration_difference();
   }
 };
 

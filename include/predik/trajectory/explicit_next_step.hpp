@@ -22,6 +22,7 @@ struct ExplicitNextStep : LinearMap<Scalar, 1, 1> {
     this->velocity.E(0, 1) = Scalar(1);
     this->acceleration.C(0, 0) = Scalar(1);
     this->times[0] = InstantTimes<Scalar>{dt_, dt_, Scalar(0)};
+    this->set_jerk_from_acceleration_difference();
   }
 };
 

@@ -9,10 +9,13 @@
 ///
 ///   x_j = sum_i C(j, i) alpha_i + E(j, 0) q_0 + E(j, 1) qdot_0 + E(j, 2) qddot_0
 ///
-/// for x in {q, qdot, qddot}, with scalar matrices C (P x B) and E (P x 3). In
-/// the notation of Eq. 6, D_x = C (x) I_nv and d_x = (E (x) I_nv) [q_0; qdot_0;
+/// for x in {q, qdot, qddot, qdddot}, with scalar matrices C (P x B) and E (P x 3).
+/// In the notation of Eq. 6, D_x = C (x) I_nv and d_x = (E (x) I_nv) [q_0; qdot_0;
 /// qddot_0]: the boundary conditions of Eq. 11 are eliminated exactly, and the
-/// maps do not depend on the number of joints. Instant 0 is always t_0 + dt, so
+/// maps do not depend on the number of joints. The jerk map is the third
+/// derivative where the parameterization has one (B-splines: the left limit at
+/// a knot, where a cubic's third derivative jumps); for the one-step maps it is
+/// the difference of successive accelerations over dt, (qddot_1 - qddot_0) / dt. Instant 0 is always t_0 + dt, so
 /// the state of the next control step is the sample at instant 0.
 ///
 /// Each instant also says at which time (relative to now) the IK evaluates the
@@ -32,6 +35,10 @@ struct InstantTimes {
   Scalar error{0};      ///< e_hat(error) = exp(-K error) e(t_0) (Eq. 9, corrected)
 };
 
+/// The derivative orders a map provides (the `kind` of a weight, a limit or a sample).
+enum class Derivative : int { position = 0, velocity = 1, acceleration = 2, jerk = 3 };
+inline constexpr int kNumDerivatives = 4;
+
 /// One derivative order of Eq. 6: x_j = C.row(j) (x) I alpha + E.row(j) (x) I [q0; dq0; ddq0].
 template <class Scalar, int P, int B>
 struct DerivativeMap {
@@ -50,16 +57,50 @@ struct LinearMap {
   DerivativeMap<Scalar, P_, B_> position;      ///< q_j
   DerivativeMap<Scalar, P_, B_> velocity;      ///< qdot_j
   DerivativeMap<Scalar, P_, B_> acceleration;  ///< qddot_j
+  DerivativeMap<Scalar, P_, B_> jerk;          ///< qdddot_j
   std::array<InstantTimes<Scalar>, P_> times{};
   Scalar dt{0};  ///< control period: instant 0 is t_0 + dt
 
-  /// x_j for one order, with alpha as an nv x B matrix (column i = alpha_i).
-  template <class Alpha, class V0, class V1, class V2, class Out>
-  static void evaluate(const DerivativeMap<Scalar, P_, B_>& map, int j, const Eigen::MatrixBase<Alpha>& alpha,
-                       const Eigen::MatrixBase<V0>& q0, const Eigen::MatrixBase<V1>& dq0,
-                       const Eigen::MatrixBase<V2>& ddq0, Eigen::MatrixBase<Out>& out) {
-    out.noalias() = alpha * map.C.row(j).transpose();
-    out += map.E(j, 0) * q0 + map.E(j, 1) * dq0 + map.E(j, 2) * ddq0;
+  const DerivativeMap<Scalar, P_, B_>& map(Derivative d) const {
+    switch (d) {
+      case Derivative::position:
+        return position;
+      case Derivative::velocity:
+        return velocity;
+      case Derivative::acceleration:
+        return acceleration;
+      default:
+        return jerk;
+    }
+  }
+
+  /// The part of x_j fixed by the state: out = E(j, 0) q0 + E(j, 1) dq0 + E(j, 2) ddq0.
+  template <class V0, class V1, class V2, class Out>
+  void offset(Derivative d, int j, const Eigen::MatrixBase<V0>& q0, const Eigen::MatrixBase<V1>& dq0,
+              const Eigen::MatrixBase<V2>& ddq0, const Eigen::MatrixBase<Out>& out_) const {
+    auto& out = const_cast<Eigen::MatrixBase<Out>&>(out_);  // Eigen's idiom for writable block arguments
+    const auto& E = map(d).E;
+    out = E(j, 0) * q0 + E(j, 1) * dq0 + E(j, 2) * ddq0;
+  }
+
+  /// x_j = sum_i C(j, i) alpha_i + offset, with alpha stacked (B nv: alpha_0, ..., alpha_{B-1}) and
+  /// `offset` from offset(). Used for the slacks, the next state and the predicted trajectory.
+  template <class Alpha, class Off, class Out>
+  void evaluate(Derivative d, int j, const Eigen::MatrixBase<Alpha>& alpha, const Eigen::MatrixBase<Off>& off,
+                const Eigen::MatrixBase<Out>& out_) const {
+    auto& out = const_cast<Eigen::MatrixBase<Out>&>(out_);
+    const auto& C = map(d).C;
+    const Eigen::Index n = off.size();
+    out = off;
+    for (int i = 0; i < B_; ++i) out += C(j, i) * alpha.segment(Eigen::Index(i) * n, n);
+  }
+
+ protected:
+  /// The one-step maps' jerk: (qddot_1 - qddot_0) / dt.
+  void set_jerk_from_acceleration_difference() {
+    jerk.C = acceleration.C / dt;
+    jerk.E = acceleration.E / dt;
+    for (int j = 0; j < P_; ++j) jerk.E(j, 2) -= Scalar(1) / dt;
   }
 };
 
@@ -76,8 +117,8 @@ concept TrajectoryParameterization = requires(const T& p) {
 /// d = (E (x) I_nv) [q0; dq0; ddq0] (P nv). Allocates; not for control loops.
 template <class Scalar, int P, int B>
 struct DenseLinearMap {
-  Eigen::Matrix<Scalar, Eigen::Dynamic, Eigen::Dynamic> D_q, D_dq, D_ddq;
-  Eigen::Matrix<Scalar, Eigen::Dynamic, 1> d_q, d_dq, d_ddq;
+  Eigen::Matrix<Scalar, Eigen::Dynamic, Eigen::Dynamic> D_q, D_dq, D_ddq, D_dddq;
+  Eigen::Matrix<Scalar, Eigen::Dynamic, 1> d_q, d_dq, d_ddq, d_dddq;
 };
 
 template <class Map, class V0, class V1, class V2>
@@ -99,6 +140,7 @@ auto dense_linear_map(const Map& map, const Eigen::MatrixBase<V0>& q0, const Eig
   fill(map.position, out.D_q, out.d_q);
   fill(map.velocity, out.D_dq, out.d_dq);
   fill(map.acceleration, out.D_ddq, out.d_ddq);
+  fill(map.jerk, out.D_dddq, out.d_dddq);
   return out;
 }
 

@@ -32,6 +32,7 @@ struct NewmarkBeta : LinearMap<Scalar, 1, 1> {
     this->velocity.E(0, 2) = (Scalar(1) - gamma_) * dt_;
     this->acceleration.C(0, 0) = Scalar(1);
     this->times[0] = InstantTimes<Scalar>{dt_, dt_, dt_};
+    this->set_jerk_from_acceleration_difference();
   }
 };
 

@@ -1,0 +1,198 @@
+// The static path of PredictiveIK: a compile-time chain, a compile-time task set
+// and a parameterization of fixed horizon give a QP whose every size is a
+// compile-time constant, solved by the fixed-size active-set solver. It must
+// give the same steps as the run-time path on the same problem, and allocate
+// nothing at all, from construction on (global operator new is counted here).
+#define EIGEN_RUNTIME_NO_MALLOC
+#include <doctest/doctest.h>
+
+#include <atomic>
+#include <cmath>
+#include <cstdlib>
+#include <new>
+
+#include "ik_test_chain.hpp"
+#include "predik/ik/ik.hpp"
+#include "predik/trajectory/trajectory.hpp"
+
+namespace {
+std::atomic<long> g_allocations{0};
+bool g_counting = false;
+}  // namespace
+
+void* operator new(std::size_t size) {
+  if (g_counting) ++g_allocations;
+  if (void* p = std::malloc(size ? size : 1)) return p;
+  throw std::bad_alloc();
+}
+void* operator new[](std::size_t size) { return operator new(size); }
+void operator delete(void* p) noexcept { std::free(p); }
+void operator delete[](void* p) noexcept { std::free(p); }
+void operator delete(void* p, std::size_t) noexcept { std::free(p); }
+void operator delete[](void* p, std::size_t) noexcept { std::free(p); }
+
+using namespace predik;
+using namespace predik_test;
+
+namespace {
+
+/// A moving 6-D target around the chain's tool pose at q = 0.2: a 5 cm circle and a slow roll.
+struct Circle {
+  Transform<double> start;
+  void operator()(const double& t, TaskReference<double>& out) const {
+    const double w = 2.0, r = 0.05;
+    out.pose.p = start.p + Eigen::Vector3d(0, r * std::sin(w * t), r * (std::cos(w * t) - 1));
+    out.pose.R = Eigen::AngleAxisd(0.3 * std::sin(t), Eigen::Vector3d::UnitZ()).toRotationMatrix() * start.R;
+    out.velocity << 0, 0, 0.3 * std::cos(t), 0, r * w * std::cos(w * t), -r * w * std::sin(w * t);
+  }
+};
+
+Circle circle(const Chain6& chain) { return Circle{placement_at(chain, Eigen::VectorXd::Constant(6, 0.2), "tool")}; }
+
+template <class Param>
+IkSettings<double, 6> settings_for() {
+  IkSettings<double, 6> s;
+  s.velocity_weight = 1e-3;
+  s.acceleration_weight = 1e-4;
+  s.posture_weight = 1e-6;
+  s.velocity_limit = 0.8;  // engages on the fast part of the circle
+  s.acceleration_limit = 30.0;
+  return s;
+}
+
+/// Runs both paths side by side for `steps` steps; returns the largest state difference.
+template <class Param>
+double static_vs_dynamic(const Param& param, int steps, int& engaged) {
+  const Chain6 chain = make_chain6();
+  const Circle c = circle(chain);
+  using Dynamic = PredictiveIK<Chain6, Param, ActiveSetSolver<double>>;
+  Dynamic dyn(chain, param, {Task<double>("tool", TaskKind::pose, c, 10.0, 1000.0)}, settings_for<Param>());
+  PredictiveIK stat(chain, param, tasks(PoseTask{.frame = "tool", .reference = c}), settings_for<Param>());
+  using Static = decltype(stat);
+  static_assert(Static::kStatic, "a SerialChain with a TaskSet must take the static path");
+  static_assert(Static::Problem::N == Param::num_blocks * 6 + Param::num_instants * 6);
+  static_assert(Static::Solver::N == Static::NX && Static::Solver::M == Static::MR);
+  static_assert(!Dynamic::kStatic && Dynamic::Problem::N == Eigen::Dynamic);
+  const Eigen::Matrix<double, 6, 1> q0 = Eigen::Matrix<double, 6, 1>::Constant(0.2);
+  dyn.reset(0.0, q0);
+  double worst = 0;
+  engaged = 0;
+  for (int k = 0; k < steps; ++k) {
+    // one step from the same state on both paths (each cold-started: reset drops the warm start)
+    const auto& s0 = dyn.state();
+    stat.reset(s0.t, s0.q, s0.dq, s0.ddq);
+    dyn.reset(s0.t, Eigen::VectorXd(s0.q), Eigen::VectorXd(s0.dq), Eigen::VectorXd(s0.ddq));
+    const auto a = dyn.step(), b = stat.step();
+    REQUIRE(a.status == QpStatus::optimal);
+    REQUIRE(b.status == QpStatus::optimal);
+    worst = std::max({worst, (dyn.state().q - stat.state().q).cwiseAbs().maxCoeff(),
+                      (dyn.state().dq - stat.state().dq).cwiseAbs().maxCoeff(),
+                      (dyn.state().ddq - stat.state().ddq).cwiseAbs().maxCoeff() * param.dt});
+    if (stat.state().dq.cwiseAbs().maxCoeff() > 0.8 - 1e-9) ++engaged;
+  }
+  CHECK((stat.task_error(0) - dyn.task_error(0)).norm() < 1e-9);
+  return worst;
+}
+
+}  // namespace
+
+TEST_CASE("static path: the same steps as the run-time path (all four parameterizations)") {
+  int engaged = 0;
+  // q, dq and dt ddq after one step from the same state agree to 1e-12 on every step
+  CHECK(static_vs_dynamic(Euler<>(0.005), 300, engaged) < 1e-12);
+  CHECK(static_vs_dynamic(ExplicitNextStep<>(0.005), 300, engaged) < 1e-12);
+  CHECK(static_vs_dynamic(NewmarkBeta<>(0.005, 0.5, 11.0 / 12.0), 300, engaged) < 1e-12);
+  CHECK(engaged > 0);  // the velocity limit was active on some steps
+  CHECK(static_vs_dynamic(CubicBSpline<5, 8>(0.005, 0.02), 300, engaged) < 1e-12);
+}
+
+TEST_CASE("static path: no allocation at all, from construction on") {
+  const Chain6 chain = make_chain6();
+  const Circle c = circle(chain);
+  const auto s = settings_for<NewmarkBeta<>>();
+  auto set = tasks(PoseTask{.frame = "tool", .reference = c});
+  const Eigen::Matrix<double, 6, 1> q0 = Eigen::Matrix<double, 6, 1>::Constant(0.2);
+  auto run = [&](auto param) {
+    g_allocations = 0;
+    g_counting = true;
+    Eigen::internal::set_is_malloc_allowed(false);
+    int optimal = 0;
+    {
+      PredictiveIK ik(chain, param, set, s);
+      ik.reset(0.0, q0);
+      for (int k = 0; k < 200; ++k) optimal += ik.step().advanced ? 1 : 0;
+    }
+    Eigen::internal::set_is_malloc_allowed(true);
+    g_counting = false;
+    CHECK(optimal == 200);
+    CHECK(g_allocations.load() == 0);
+  };
+  run(NewmarkBeta<>(0.005, 0.5, 11.0 / 12.0));
+  run(CubicBSpline<5, 8>(0.005, 0.02));
+  run(Euler<>(0.005));
+  // the counter works: the run-time path allocates at construction
+  g_allocations = 0;
+  g_counting = true;
+  {
+    PredictiveIK<Chain6, NewmarkBeta<>, ActiveSetSolver<double>> dyn(chain, NewmarkBeta<>(0.005, 0.5, 11.0 / 12.0),
+                                                                     {Task<double>("tool", TaskKind::pose, c)}, s);
+  }
+  g_counting = false;
+  CHECK(g_allocations.load() > 0);
+}
+
+TEST_CASE("static path: position on chosen axes, orientation and posture tasks") {
+  const Chain6 chain = make_chain6();
+  const Circle c = circle(chain);
+  PredictiveIK ik(
+      chain, NewmarkBeta<>(0.005, 0.5, 11.0 / 12.0),
+      tasks(PositionTask<Circle, axes::xz>{.frame = "tool", .reference = c},
+            OrientationTask<Circle>{.frame = "tool", .reference = c, .gain = 5},
+            PostureTask<Eigen::Matrix<double, 6, 1>>{.target = Eigen::Matrix<double, 6, 1>::Zero(), .weight = 1e-4}),
+      {.velocity_weight = 1e-3});
+  static_assert(decltype(ik)::M == 2 + 3 + 6);
+  ik.reset(0.0, Eigen::Matrix<double, 6, 1>::Constant(0.2));
+  for (int k = 0; k < 400; ++k) REQUIRE(ik.step().advanced);
+  TaskReference<double> ref;
+  c(ik.state().t, ref);
+  const Transform<double> x = placement_at(chain, ik.state().q, "tool");
+  CHECK(std::abs(x.p.x() - ref.pose.p.x()) < 2e-3);
+  CHECK(std::abs(x.p.z() - ref.pose.p.z()) < 2e-3);
+  CHECK(rotation_log(Eigen::Matrix3d(ref.pose.R * x.R.transpose())).norm() < 5e-3);
+
+  // a posture task alone brings every joint to its target
+  const Eigen::Matrix<double, 6, 1> target = (Eigen::Matrix<double, 6, 1>() << 0.1, -0.2, 0.3, 0, 0.5, -0.4).finished();
+  PredictiveIK pose(chain, Euler<>(0.01), tasks(PostureTask<Eigen::Matrix<double, 6, 1>>{.target = target, .gain = 5}));
+  pose.reset(0.0, Eigen::Matrix<double, 6, 1>::Zero());
+  for (int k = 0; k < 300; ++k) REQUIRE(pose.step().advanced);
+  CHECK((pose.state().q - target).norm() < 1e-4);
+}
+
+TEST_CASE("static path: errors name the task and the setting") {
+  const Chain6 chain = make_chain6();
+  const Circle c = circle(chain);
+  auto message_of = [](auto&& f) {
+    try {
+      f();
+    } catch (const std::invalid_argument& e) {
+      return std::string(e.what());
+    }
+    return std::string();
+  };
+  const NewmarkBeta<> nb(0.005, 0.5, 0.9);
+  CHECK(message_of([&] { PredictiveIK(chain, nb, tasks(PoseTask{.frame = "nope", .reference = c})); }).find("nope") !=
+        std::string::npos);
+  CHECK(message_of([&] {
+          PredictiveIK(chain, nb, tasks(PoseTask{.frame = "tool", .reference = c, .gain = -1}));
+        }).find("task 0 (frame 'tool'): gain") != std::string::npos);
+  CHECK(message_of([&] {
+          PredictiveIK(chain, nb, tasks(PoseTask{.frame = "tool", .reference = c}), {.velocity_weight = -1.0});
+        }).find("velocity_weight") != std::string::npos);
+  CHECK(message_of([&] {
+          PredictiveIK(chain, nb, tasks(PoseTask{.frame = "tool", .reference = c}), {.eliminate_slack = true});
+        }).find("eliminate_slack") != std::string::npos);
+  CHECK(message_of([&] {
+          PredictiveIK(chain, nb, tasks(PoseTask{.frame = "tool", .reference = c}),
+                       {.jerk_limit = Eigen::VectorXd::Ones(4)});
+        }).find("jerk_limit has 4 entries") != std::string::npos);
+}
