@@ -2,6 +2,8 @@
 // QP JSON reader/writer (round trip, malformed files).
 #include <doctest/doctest.h>
 
+#include <sstream>
+
 #include <algorithm>
 #include <cstdio>
 #include <filesystem>
@@ -139,7 +141,9 @@ TEST_CASE("QP JSON: a problem round-trips through the writer and the reader") {
   q.lA << 0;
   q.uA << 0;
   q.lb(0) = -1;
-  const auto j = predik::qp_to_json(q);
+  std::ostringstream text;
+  predik::write_qp_json(text, q);
+  const auto j = nlohmann::json::parse(text.str());
   CHECK(j.at("A").size() == 2);  // one row + one bound row (x1 is free: not written)
   CHECK(j.at("u")[1].is_null());
   CHECK(j.at("l")[1].get<double>() == -1.0);
