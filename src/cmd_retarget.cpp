@@ -19,6 +19,7 @@
 #include "predik/retarget/resample.hpp"
 #include "predik/retarget/bvh_map.hpp"
 #include "predik/retarget/driver.hpp"
+#include "predik/retarget/joint_selection.hpp"
 #include "predik/retarget/target_csv.hpp"
 #include "predik/retarget/valve_demo.hpp"
 
@@ -115,6 +116,7 @@ struct RetargetArgs {
   std::string method = "newmark";
   std::string tasks = "pose";
   std::string out = "retarget_out";
+  std::string joints = "paths";  ///< paths | all | NAME,NAME,...
   int snapshots = 5;
   double max_steps = 1e5;
   bool compare = true;
@@ -221,6 +223,21 @@ void run_retarget(const RetargetArgs& a) {
   if (robot.nv() == 0)
     throw Error(a.urdf + ": the robot has no moving joint (all " + std::to_string(robot.joints().size()) +
                 " joints are fixed), nothing to retarget");
+  if (a.joints == "paths") {
+    o.joint_selection = RetargetJoints::task_paths;
+  } else if (a.joints == "all") {
+    o.joint_selection = RetargetJoints::all;
+  } else {
+    o.joint_selection = RetargetJoints::listed;
+    o.joints = split_list(a.joints);
+    for (const auto& name : o.joints)
+      if (name.empty()) throw Error("--joints '" + a.joints + "': an empty joint name (expected paths, all or A,B,C)");
+    try {
+      named_coordinates(robot, o.joints);
+    } catch (const std::invalid_argument& e) {
+      throw Error(std::string("--joints: ") + e.what());
+    }
+  }
   std::optional<BvhTargets> from_bvh;
   if (!a.bvh.empty()) {
     from_bvh = read_bvh_targets(a.bvh, a.map, robot);
@@ -285,6 +302,13 @@ void run_retarget(const RetargetArgs& a) {
   md << "; K = " << o.gain << ", lambda = " << o.slack_weight << ", Q_qdot = " << o.velocity_weight
      << " I, Q_qddot = " << o.acceleration_weight << " I (not for the standard IK)"
      << ", Q_q = " << o.posture_weight << " I\n"
+     << "- QP variables: " << main_run.qp_joints.size() << " of " << robot.nv() << " joints ("
+     << (o.joint_selection == RetargetJoints::task_paths ? "the task frames' root paths"
+         : o.joint_selection == RetargetJoints::all      ? "all"
+                                                         : "--joints")
+     << "):";
+  for (const auto& j : main_run.qp_joints) md << " `" << j << "`";
+  md << "\n"
      << "- initial posture: " << main_run.initial_posture << "\n"
      << "- errors are against the (resampled) targets; acceleration and jerk are finite differences of the joint "
         "velocities; a limit violation is a (joint, instant) outside its position, velocity or acceleration limit\n\n"
@@ -352,6 +376,10 @@ void add_retarget_commands(Command app) {
   rt.option("--method", ra->method, "standard | newmark | bspline").show_default();
   rt.option("--tasks", ra->tasks, "position | pose").show_default();
   rt.option("--out", ra->out, "output directory").show_default();
+  rt.option("--joints", ra->joints,
+            "QP variables: paths (the joints on the task frames' root paths), all, or NAME,NAME,... (the others "
+            "hold their initial posture)")
+      .show_default();
   rt.option("--dt", ra->options.dt, "IK time step, s").show_default();
   rt.option("--gain", ra->options.gain, "K of the error dynamics, 1/s").show_default();
   rt.option("--slack-weight", ra->options.slack_weight, "lambda of the position rows").show_default();

@@ -56,6 +56,8 @@ if get_option('cli') and is_variable('check_cli_kinematics')
     'gain': ['--gain 1e+300: must be in [0, 1e+06] 1/s', ['--urdf', hrp4_urdf, '--targets', tiny_csv, '--gain', '1e300']],
     'huge_quaternion': ['huge_quaternion.csv:3: frame \'l_hand\': quaternion norm inf is too large', ['--urdf', hrp4_urdf, '--targets', rdata / 'huge_quaternion.csv']],
     'huge_position': ['huge_position.csv:3: column 3 (\'l_hand.py\'): position 1e+300 m is out of range', ['--urdf', hrp4_urdf, '--targets', rdata / 'huge_position.csv']],
+    'joints_unknown': ['--joints: the robot has no joint \'R_ELBOW\' (its moving joints: CHEST_P,', ['--urdf', hrp4_urdf, '--targets', tiny_csv, '--joints', 'R_ELBOW_P,R_ELBOW']],
+    'joints_empty': ['--joints \'R_ELBOW_P,\': an empty joint name', ['--urdf', hrp4_urdf, '--targets', tiny_csv, '--joints', 'R_ELBOW_P,']],
     'targets_directory': ['it is a directory', ['--urdf', hrp4_urdf, '--targets', rdata]],
   }
   foreach name, spec : rt_bad
@@ -74,4 +76,11 @@ if get_option('cli') and is_variable('check_cli_kinematics')
     test('valve_demo_cli_bad_' + name, check_cli_kinematics, suite: 'retarget',
       args: ['--expect-error', spec[0], predik_exe, 'valve-demo', '--out', meson.current_build_dir() / 'vd_bad.csv'] + spec[1])
   endforeach
+endif
+
+# only the joints on the task frames' root paths (or a list) are QP variables
+if urdfdom_dep.found()
+  test_retarget_joints = executable('test_retarget_joints', 'test_joint_selection.cpp',
+    link_with: test_main, dependencies: [test_deps, predik_lib_dep], cpp_args: test_args)
+  test('retarget_joints', test_retarget_joints, suite: 'retarget')
 endif

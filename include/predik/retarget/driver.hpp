@@ -35,6 +35,7 @@
 #include "predik/ik/predictive_ik.hpp"
 #include "predik/multibody/kinematic_tree.hpp"
 #include "predik/qp/active_set.hpp"
+#include "predik/retarget/joint_selection.hpp"
 #include "predik/retarget/resample.hpp"
 #include "predik/trajectory/trajectory.hpp"
 
@@ -51,6 +52,10 @@ namespace predik {
 
 enum class RetargetMethod { standard, newmark, bspline };
 enum class RetargetTasks { position, pose };
+/// The QP's variables: the joints on the task frames' root paths (the others
+/// cannot move a task frame), every joint, or the joints named in
+/// RetargetOptions::joints. Joints that are not variables hold the initial posture.
+enum class RetargetJoints { task_paths, all, listed };
 
 inline const char* to_string(RetargetMethod m) {
   switch (m) {
@@ -104,6 +109,8 @@ struct RetargetOptions {
     double weight = 1.0;
   };
   std::vector<FrameTask> frame_tasks;
+  RetargetJoints joint_selection = RetargetJoints::task_paths;
+  std::vector<std::string> joints;  ///< for RetargetJoints::listed: joint names
   /// A step whose QP is not optimal brakes every joint towards rest within its
   /// acceleration limit, or within this deceleration (rad/s^2) where the joint has none.
   double failure_deceleration = 10.0;
@@ -125,8 +132,9 @@ struct RetargetFailure {
 /// The joint trajectory of one run: row k is the state at t[k] (row 0: initial state).
 struct RetargetResult {
   RetargetMethod method = RetargetMethod::newmark;
-  std::vector<std::string> joint_names;
-  std::vector<std::string> frames;  ///< task frames, in target order
+  std::vector<std::string> joint_names;  ///< every joint of the robot (the columns of q, dq, ddq)
+  std::vector<std::string> qp_joints;    ///< the joints that were QP variables (the others held still)
+  std::vector<std::string> frames;       ///< task frames, in target order
   std::vector<double> t;
   Eigen::MatrixXd q, dq, ddq;        ///< (steps + 1) x nv
   Eigen::MatrixXd position_error;    ///< (steps + 1) x frames, |p_target - p| (m)
@@ -346,6 +354,51 @@ PREDIK_INLINE RetargetResult retarget(const KinematicTree<double>& model, const 
   }
   r.initial_posture = "middle of the joint position limits (0 where unlimited), then a " + std::to_string(o.pre_roll) +
                       " s pre-roll of the standard IK onto the first target";
+
+  // Only some joints as QP variables: run on the model with the others fixed at q0, then widen the result.
+  if (o.joint_selection != RetargetJoints::all) {
+    std::vector<Eigen::Index> keep;
+    if (o.joint_selection == RetargetJoints::listed) {
+      try {
+        keep = named_coordinates(model, o.joints);
+      } catch (const std::invalid_argument& e) {
+        throw std::invalid_argument(std::string("retarget: joint list: ") + e.what());
+      }
+      if (keep.empty()) throw std::invalid_argument("retarget: joint list: no joint given");
+    } else {
+      keep = task_path_coordinates(model, link_frames);
+      if (keep.empty()) throw std::invalid_argument("retarget: no moving joint moves a target frame");
+    }
+    if (static_cast<Eigen::Index>(keep.size()) < n) {
+      RetargetOptions sub = o;
+      sub.joint_selection = RetargetJoints::all;
+      const RetargetResult rr = retarget(fix_joints(model, q0, keep), targets, sub);
+      RetargetResult full = r;
+      full.qp_joints = rr.qp_joints;
+      full.t = rr.t;
+      full.position_error = rr.position_error;
+      full.rotation_error = rr.rotation_error;
+      full.step_seconds = rr.step_seconds;
+      full.failed_steps = rr.failed_steps;
+      full.first_failure = rr.first_failure;
+      full.failures = rr.failures;
+      full.initial_posture = rr.initial_posture + "; the " +
+                             std::to_string(n - static_cast<Eigen::Index>(keep.size())) +
+                             " joints that are not QP variables hold the middle of their limits";
+      const Eigen::Index rows = rr.q.rows();
+      full.q = q0.transpose().replicate(rows, 1);
+      full.dq = Eigen::MatrixXd::Zero(rows, n);
+      full.ddq = Eigen::MatrixXd::Zero(rows, n);
+      for (std::size_t i = 0; i < keep.size(); ++i) {
+        const auto c = static_cast<Eigen::Index>(i);
+        full.q.col(keep[i]) = rr.q.col(c);
+        full.dq.col(keep[i]) = rr.dq.col(c);
+        full.ddq.col(keep[i]) = rr.ddq.col(c);
+      }
+      return full;
+    }
+  }
+  r.qp_joints = r.joint_names;
 
   const Eigen::VectorXd zero = Eigen::VectorXd::Zero(n);
   if (o.pre_roll > 0) {
