@@ -19,6 +19,7 @@
 #include "predik/retarget/resample.hpp"
 #include "predik/retarget/bvh_map.hpp"
 #include "predik/retarget/driver.hpp"
+#include "predik/retarget/feasibility.hpp"
 #include "predik/retarget/joint_selection.hpp"
 #include "predik/retarget/target_csv.hpp"
 #include "predik/retarget/valve_demo.hpp"
@@ -119,6 +120,7 @@ struct RetargetArgs {
   std::string joints = "paths";  ///< paths | all | NAME,NAME,...
   int snapshots = 5;
   double max_steps = 1e5;
+  double time_scale = 1.0;  ///< t - t0 multiplied by it (> 1: slower)
   bool compare = true;
   bool plots = true;
   RetargetOptions options;
@@ -210,6 +212,7 @@ void run_retarget(const RetargetArgs& a) {
   if (!(o.acceleration_limit > 0)) throw Error("--acc-limit: must be positive (inf: no limit)");
   require_range("--pre-roll", o.pre_roll, 0, 1e6, " s");
   require_range("--max-steps", a.max_steps, 1, 1e12);
+  require_range("--time-scale", a.time_scale, 1e-3, 1e3);
   if (o.method == RetargetMethod::bspline && !(o.knot_spacing >= 4 * o.dt && o.knot_spacing <= 1e3)) {
     std::ostringstream s;
     s << "--knot-spacing " << o.knot_spacing << ": must be in [4 dt, 1000] s = [" << 4 * o.dt
@@ -242,14 +245,14 @@ void run_retarget(const RetargetArgs& a) {
   if (!a.bvh.empty()) {
     from_bvh = read_bvh_targets(a.bvh, a.map, robot);
     o.frame_tasks = from_bvh->tasks;
-    std::printf("%s", bvh_target_table(*from_bvh).c_str());
   }
-  const TargetMotion motion = from_bvh ? from_bvh->motion : read_target_csv(a.targets);
+  TargetMotion motion = from_bvh ? from_bvh->motion : read_target_csv(a.targets);
   for (const auto& name : motion.frames) {
     bool found = false;
     for (const auto& link : robot.links()) found = found || link.name == name;
     if (!found) throw Error(a.targets + ": target frame '" + name + "' is not a link of the robot in " + a.urdf);
   }
+  if (a.time_scale != 1.0) scale_motion_time(motion, a.time_scale);
   const double span = motion.t.back() - motion.t.front();
   const double run_steps = std::ceil(o.pre_roll / o.dt) + std::floor(span / o.dt);
   if (!(run_steps <= a.max_steps)) {
@@ -270,6 +273,14 @@ void run_retarget(const RetargetArgs& a) {
     throw Error(s.str());
   }
   make_output_dir("--out", a.out);
+  if (from_bvh) std::printf("%s", bvh_target_table(*from_bvh).c_str());
+  const std::vector<TargetFeasibility> feasibility = target_feasibility(
+      robot, motion,
+      o.joint_selection == RetargetJoints::listed ? named_coordinates(robot, o.joints) : std::vector<Eigen::Index>{});
+  const std::string feasibility_text = feasibility_table(feasibility);
+  std::printf("feasibility of the targets%s:\n%s", a.time_scale != 1.0 ? " (after --time-scale)" : "",
+              feasibility_text.c_str());
+  std::fflush(stdout);
   const ResampledMotion targets = resample(motion, o.dt);
 
   const RetargetResult main_run = retarget(robot, targets, o);
@@ -316,6 +327,14 @@ void run_retarget(const RetargetArgs& a) {
   if (standard_metrics) md << metrics_row("standard", *standard_metrics);
   md << metrics_row(to_string(o.method), main_metrics);
   md << retarget_failure_notes(main_run, main_metrics);
+  md << "\n## Feasibility of the targets (before solving)\n\n"
+     << "Reach: distance of the target from the root joint of the frame's own chain over the chain's length "
+        "along its joints, at the rest pose. Allowed speed: the fastest the frame can move at the rest pose with "
+        "its chain's QP joints within their velocity limits (linear and angular)."
+     << (a.time_scale != 1.0 ? " Times multiplied by --time-scale " + std::to_string(a.time_scale) + "."
+                             : std::string())
+     << "\n\n"
+     << feasibility_text;
   md << "\nPeak joint acceleration of " << to_string(o.method) << ": joint `"
      << main_run.joint_names[main_metrics.acceleration_peak_joint] << "` at t = " << main_metrics.acceleration_peak_time
      << " s.\n";
@@ -392,6 +411,7 @@ void add_retarget_commands(Command app) {
       .show_default();
   rt.option("--knot-spacing", ra->options.knot_spacing, "B-spline h, s").show_default();
   rt.option("--pre-roll", ra->options.pre_roll, "s of standard IK onto the first target before t0").show_default();
+  rt.option("--time-scale", ra->time_scale, "multiply the motion's times by S (> 1 slows it down)").show_default();
   rt.option("--snapshots", ra->snapshots, "number of posture snapshots (at most one per IK step)").show_default();
   rt.option("--max-steps", ra->max_steps, "most IK steps of one run (pre-roll and motion), a guard against typos")
       .show_default();

@@ -67,9 +67,26 @@ int main(int argc, char** argv) {
   check(run(q + predik + q + " retarget --urdf " + q + urdf + q + " --bvh " + q + bvh + q + " --map " + q + map + q +
             " --method newmark --pre-roll 0.5 --no-compare --no-plots --out " + q + out + "/run" + q) == 0,
         "retarget --bvh exits 0");
-  check_csv(out + "/run/joints.csv", 500);
+  const std::size_t rows = check_csv(out + "/run/joints.csv", 500);
   check_csv(out + "/run/errors.csv", 500);
   check(std::filesystem::exists(out + "/run/metrics.md"), "metrics.md exists");
+  {
+    std::ifstream in(out + "/run/metrics.md");
+    std::stringstream text;
+    text << in.rdbuf();
+    const std::string md = text.str();
+    check(md.find("## Feasibility of the targets (before solving)") != std::string::npos,
+          "metrics.md has the feasibility section");
+    check(md.find("| frame | chain root | chain length (m) | max reach |") != std::string::npos,
+          "metrics.md has the feasibility table");
+  }
+  // Slowed down twice: twice the steps.
+  check(run(q + predik + q + " retarget --urdf " + q + urdf + q + " --bvh " + q + bvh + q + " --map " + q + map + q +
+            " --method standard --time-scale 2 --pre-roll 0.5 --no-compare --no-plots --out " + q + out + "/slow" +
+            q) == 0,
+        "retarget --bvh --time-scale 2 exits 0");
+  const std::size_t slow_rows = check_csv(out + "/slow/joints.csv", 1000);
+  check(slow_rows + 1 >= 2 * rows - 1 && slow_rows <= 2 * rows, "--time-scale 2 doubles the number of steps");
   // The CSV route with the written targets gives a run too.
   check(run(q + predik + q + " retarget --urdf " + q + urdf + q + " --targets " + q + out + "/targets.csv" + q +
             " --method standard --pre-roll 0.5 --no-plots --out " + q + out + "/csv" + q) == 0,

@@ -58,6 +58,8 @@ if get_option('cli') and is_variable('check_cli_kinematics')
     'huge_position': ['huge_position.csv:3: column 3 (\'l_hand.py\'): position 1e+300 m is out of range', ['--urdf', hrp4_urdf, '--targets', rdata / 'huge_position.csv']],
     'joints_unknown': ['--joints: the robot has no joint \'R_ELBOW\' (its moving joints: CHEST_P,', ['--urdf', hrp4_urdf, '--targets', tiny_csv, '--joints', 'R_ELBOW_P,R_ELBOW']],
     'joints_empty': ['--joints \'R_ELBOW_P,\': an empty joint name', ['--urdf', hrp4_urdf, '--targets', tiny_csv, '--joints', 'R_ELBOW_P,']],
+    'time_scale_zero': ['--time-scale 0: must be in [0.001, 1000]', ['--urdf', hrp4_urdf, '--targets', tiny_csv, '--time-scale', '0']],
+    'time_scale_nan': ['--time-scale nan: must be in [0.001, 1000]', ['--urdf', hrp4_urdf, '--targets', tiny_csv, '--time-scale', 'nan']],
     'targets_directory': ['it is a directory', ['--urdf', hrp4_urdf, '--targets', rdata]],
   }
   foreach name, spec : rt_bad
@@ -83,4 +85,11 @@ if urdfdom_dep.found()
   test_retarget_joints = executable('test_retarget_joints', 'test_joint_selection.cpp',
     link_with: test_main, dependencies: [test_deps, predik_lib_dep], cpp_args: test_args)
   test('retarget_joints', test_retarget_joints, suite: 'retarget')
+endif
+
+# feasibility of a target motion before solving: reach of each frame's chain, peak speeds against the limits
+if urdfdom_dep.found()
+  test_retarget_feasibility = executable('test_retarget_feasibility', 'test_feasibility.cpp',
+    link_with: test_main, dependencies: [test_deps, predik_lib_dep, dependency('nlohmann_json')], cpp_args: test_args)
+  test('retarget_feasibility', test_retarget_feasibility, suite: 'retarget')
 endif
