@@ -178,6 +178,17 @@ void write_snapshots(const KinematicTree<double>& robot, const RetargetResult& r
     std::fprintf(stderr, "predik retarget: warning: gnuplot failed or is missing; script left in %s\n", script.c_str());
 }
 
+/// The joints of a run with the largest RMS acceleration, labelled with their name and it, for the velocity plot.
+std::vector<VelocityPanel::Joint> roughest_highlight(const RetargetResult& r, double dt) {
+  std::vector<VelocityPanel::Joint> out;
+  for (const auto& [index, rms] : roughest_joints(r.dq, dt, 6)) {
+    char label[160];
+    std::snprintf(label, sizeof label, "%s (%.3g rad/s^2)", r.joint_names[index].c_str(), rms);
+    out.push_back({index, label});
+  }
+  return out;
+}
+
 /// What went wrong in a run, as a phrase ("newmark: 12 of 2400 IK steps failed (first: infeasible)"), or "".
 std::string run_failures(const RetargetResult& r) {
   std::ostringstream s;
@@ -298,9 +309,14 @@ void run_retarget(const RetargetArgs& a) {
     const std::string f = run_failures(standard);
     if (!f.empty()) failures += (failures.empty() ? "" : "; ") + f;
     write_joints_csv(a.out + "/joints_standard.csv", standard);
-    panels.push_back({a.out + "/joints_standard.csv", "standard IK"});
+    panels.push_back({a.out + "/joints_standard.csv",
+                      "standard IK (in colour: the 6 joints of largest RMS acceleration)",
+                      roughest_highlight(standard, o.dt)});
   }
-  panels.push_back({a.out + "/joints.csv", std::string("predictive IK, ") + to_string(o.method)});
+  panels.push_back(
+      {a.out + "/joints.csv",
+       std::string("predictive IK, ") + to_string(o.method) + " (in colour: the 6 joints of largest RMS acceleration)",
+       roughest_highlight(main_run, o.dt)});
 
   std::ofstream md(a.out + "/metrics.md");
   if (!md) throw Error("cannot write '" + a.out + "/metrics.md'");

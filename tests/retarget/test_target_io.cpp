@@ -2,10 +2,13 @@
 #include <doctest/doctest.h>
 
 #include <cmath>
+#include <filesystem>
+#include <fstream>
 #include <random>
 #include <sstream>
 #include <string>
 
+#include "predik/retarget/plots.hpp"
 #include "predik/retarget/resample.hpp"
 #include "predik/retarget/target_csv.hpp"
 #include "predik/retarget/valve_demo.hpp"
@@ -364,4 +367,39 @@ TEST_CASE("retarget headers: a second translation unit links and agrees") {
   std::ostringstream here;
   write_target_csv(here, m);
   CHECK(retarget_second_tu_roundtrip(m) == here.str() + "bspline");
+}
+
+TEST_CASE("velocity plot: the roughest joints by RMS acceleration are named in a legend") {
+  // joint 0 still, joint 1 a ramp (constant velocity: no acceleration), joint 2 chatters by +-1 rad/s,
+  // joint 3 chatters by +-0.5 rad/s: RMS accelerations 0, 0, 2 / dt, 1 / dt
+  const double dt = 0.01;
+  Eigen::MatrixXd dq(5, 4);
+  for (Eigen::Index k = 0; k < 5; ++k) {
+    const double s = k % 2 == 0 ? 1.0 : -1.0;
+    dq.row(k) << 0.0, 0.3, s, 0.5 * s;
+  }
+  const auto worst = roughest_joints(dq, dt, 2);
+  REQUIRE(worst.size() == 2);
+  CHECK(worst[0].first == 2);
+  CHECK(worst[0].second == doctest::Approx(2.0 / dt));
+  CHECK(worst[1].first == 3);
+  CHECK(worst[1].second == doctest::Approx(1.0 / dt));
+  CHECK(roughest_joints(dq, dt, 10).size() == 4);
+  CHECK(roughest_joints(dq.topRows(1), dt, 2).empty());
+
+  const std::string dir = (std::filesystem::temp_directory_path() / "predik_test_velocity_plot").string();
+  std::filesystem::create_directories(dir);
+  VelocityPanel panel{dir + "/joints.csv", "run", {{2, "R_WRIST_Y (200 rad/s^2)"}, {3, "it's"}}};
+  const std::string script = write_velocity_plot(dir, "velocities", {panel}, 4, 0.0);
+  std::ifstream in(script);
+  std::stringstream text;
+  text << in.rdbuf();
+  const std::string gp = text.str();
+  CHECK(gp.find("noenhanced") != std::string::npos);  // underscores in joint names are not subscripts
+  CHECK(gp.find("using 1:9 with lines lw 1.5 lc rgb '#d62728' title 'R_WRIST_Y (200 rad/s^2)'") != std::string::npos);
+  CHECK(gp.find("using 1:12 with lines lw 1.5 lc rgb '#1f77b4' title 'it''s'") != std::string::npos);
+  CHECK(gp.find("lc rgb '#c0c0c0' notitle") != std::string::npos);  // the others grey, without a legend entry
+  panel.highlight = {{4, "none"}};
+  CHECK_THROWS_AS(write_velocity_plot(dir, "velocities", {panel}, 4, 0.0), std::invalid_argument);
+  std::filesystem::remove_all(dir);
 }
