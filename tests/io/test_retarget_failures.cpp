@@ -1,4 +1,5 @@
-// A failed IK step during retargeting: the joints brake within their
+// A failed IK step during retargeting: the state follows the previous B-spline
+// prediction or the joints brake within their
 // acceleration limits (no jolt), the failure is listed with its time and
 // status, and its QP is written in the `predik qp` JSON format and replays.
 #include <doctest/doctest.h>
@@ -90,4 +91,49 @@ TEST_CASE("retarget: failed steps brake within the acceleration limits and leave
     CHECK(notes.find(r.failures[0].qp_file) != std::string::npos);
   }
   std::filesystem::remove_all(dir);
+}
+
+TEST_CASE("retarget: a failed B-spline step follows the previous step's prediction, within the limits") {
+  const KinematicTree<double> robot = load_urdf_file(std::string(PREDIK_SOURCE_DIR) + "/data/robots/hrp4_upper.urdf");
+  ValveDemoOptions demo;
+  demo.duration = 1.5;
+  demo.ramp = 0.3;
+  const ResampledMotion targets = resample(valve_demo(demo), 0.005);
+  RetargetOptions o;
+  o.method = RetargetMethod::bspline;
+  o.pre_roll = 0.3;
+  o.acceleration_limit = 200.0;
+  o.failure_warnings = false;
+  const RetargetResult reference = retarget(robot, targets, o);
+  REQUIRE(reference.failed_steps == 0);
+  // ten failures in a row: the 8 predicted instants of the last good step carry the first 7, then it brakes
+  for (std::size_t k = 150; k < 160; ++k) o.forced_failures.push_back(k);
+  o.forced_failures.push_back(200);
+  const RetargetResult r = retarget(robot, targets, o);
+  REQUIRE(r.failures.size() == 11);
+  for (std::size_t i = 0; i < 7; ++i) {
+    CAPTURE(i);
+    CHECK(r.failures[i].followed_prediction);
+  }
+  for (std::size_t i = 7; i < 10; ++i) {
+    CAPTURE(i);
+    CHECK(!r.failures[i].followed_prediction);
+  }
+  CHECK(r.failures[10].followed_prediction);
+  // The first followed instants stay close to the run without failures, where braking would have taken
+  // 200 rad/s^2 x 5 ms = 1 rad/s per step off the fastest joints; the later predicted instants, near the end
+  // of the horizon, slow down by themselves (within the limits) and drift away, and then the joints brake.
+  const double speed = reference.dq.row(150).cwiseAbs().maxCoeff();
+  CAPTURE(speed);
+  REQUIRE(speed > 2.0);
+  CHECK((r.dq.row(151) - reference.dq.row(151)).cwiseAbs().maxCoeff() < 0.1);
+  CHECK((r.dq.row(152) - reference.dq.row(152)).cwiseAbs().maxCoeff() < 0.3);
+  // joint accelerations (finite differences of the velocities) within the limit everywhere: no jolt
+  const Eigen::MatrixXd acc = (r.dq.bottomRows(r.dq.rows() - 1) - r.dq.topRows(r.dq.rows() - 1)) / o.dt;
+  CHECK(acc.cwiseAbs().maxCoeff() <= 200.0 * (1 + 1e-6));
+  const RetargetMetrics m = compute_metrics(r, o.dt);
+  CHECK(m.limit_violations() == 0);
+  const std::string notes = retarget_failure_notes(r, m);
+  CHECK(notes.find("| prediction |") != std::string::npos);
+  CHECK(notes.find("| brake |") != std::string::npos);
 }

@@ -13,10 +13,15 @@
 /// part of the output; every method starts from the same state.
 ///
 /// A target out of reach shows up as tracking error (the task slack absorbs
-/// it). A step whose QP is not solved to optimality brakes every joint towards
-/// rest within its acceleration limit (or `failure_deceleration`), is counted
-/// and listed (`failures`: time, status, the QP as `predik qp` JSON), prints one
-/// warning line, and the run goes on from the braked state.
+/// it). A step whose QP is not solved to optimality follows the previous
+/// step's predicted trajectory (B-spline: its next instants) while that stays
+/// within the limits, else brakes every joint towards rest within its
+/// acceleration limit (or `failure_deceleration`); it is counted and listed
+/// (`failures`: time, status, fallback, the QP as `predik qp` JSON), prints one
+/// warning line, and the run goes on from that state.
+///
+/// Only the joints on the task frames' root paths are QP variables by default
+/// (RetargetOptions::joint_selection); the others hold the initial posture.
 
 #include <algorithm>
 #include <chrono>
@@ -122,11 +127,21 @@ struct RetargetOptions {
   std::vector<std::size_t> forced_failures;
 };
 
+/// Relative tolerance of the limit checks: a sample violates a limit L when it is
+/// beyond it by more than tol (1 + |L|). 10x the QP solver's feasibility
+/// tolerance (1e-9 (1 + |bound|)), because the QP bounds its own variables: for
+/// Newmark the joint accelerations, whose bound for a velocity limit carries a
+/// 1 / (gamma dt) factor, so a velocity excess the solver accepts reaches a few
+/// 1e-9 rad/s at limits of about 3 rad/s.
+inline constexpr double retarget_limit_tolerance = 1e-8;
+
 /// A step whose QP did not reach `optimal`.
 struct RetargetFailure {
   double t = 0;  ///< start of the step (s)
   QpStatus status = QpStatus::invalid_input;
   std::string qp_file;  ///< the QP as `predik qp` JSON, "" if not written
+  /// The state followed the previous step's predicted trajectory (B-spline), else the joints braked.
+  bool followed_prediction = false;
 };
 
 /// The joint trajectory of one run: row k is the state at t[k] (row 0: initial state).
@@ -256,15 +271,39 @@ void run_method(const KinematicTree<double>& model, const ResampledMotion& targe
   record_state(model, data, targets, target_frames, link_frames, r, 0, 0, q0, zero, zero);
   int last_percent = -1;
   Eigen::VectorXd q_brake(n), dq_brake(n), ddq_brake(n);
+  // The last successful step's predicted states at t_0 + j dt, j = 1..P (column j - 1); the next failed
+  // step follows column `next` while there is one and it is within the limits.
+  constexpr int P = Param::num_instants, B = Param::num_blocks;
+  Eigen::MatrixXd pred_q(n, P), pred_dq(n, P), pred_ddq(n, P);
+  int next = P;
+  const auto tol = [](double limit) { return retarget_limit_tolerance * (1.0 + std::abs(limit)); };
   for (std::size_t k = 0; k < steps; ++k) {
-    // The fallback of this step, from the state before it: brake towards rest within the limits.
+    // The fallback of this step, from the state before it: the previous prediction, else brake towards rest.
+    bool follow = false;
     {
       const auto& st = ik.state();
-      for (Eigen::Index i = 0; i < n; ++i) {
-        const double a = std::isfinite(r.acceleration_limit[i]) ? r.acceleration_limit[i] : o.failure_deceleration;
-        ddq_brake[i] = std::clamp(-st.dq[i] / o.dt, -a, a);
-        dq_brake[i] = st.dq[i] + o.dt * ddq_brake[i];
-        q_brake[i] = std::clamp(st.q[i] + o.dt * dq_brake[i], r.lower[i], r.upper[i]);
+      if (next < P) {
+        follow = true;
+        for (Eigen::Index i = 0; i < n && follow; ++i) {
+          const double q1 = pred_q(i, next), dq1 = pred_dq(i, next), ddq1 = pred_ddq(i, next);
+          const double a = r.acceleration_limit[i], jump = (dq1 - st.dq[i]) / o.dt;
+          follow = std::isfinite(q1) && std::isfinite(dq1) && std::isfinite(ddq1) &&
+                   q1 >= r.lower[i] - tol(r.lower[i]) && q1 <= r.upper[i] + tol(r.upper[i]) &&
+                   std::abs(dq1) <= r.velocity_limit[i] + tol(r.velocity_limit[i]) && std::abs(ddq1) <= a + tol(a) &&
+                   std::abs(jump) <= a + tol(a);
+        }
+      }
+      if (follow) {
+        q_brake = pred_q.col(next);
+        dq_brake = pred_dq.col(next);
+        ddq_brake = pred_ddq.col(next);
+      } else {
+        for (Eigen::Index i = 0; i < n; ++i) {
+          const double a = std::isfinite(r.acceleration_limit[i]) ? r.acceleration_limit[i] : o.failure_deceleration;
+          ddq_brake[i] = std::clamp(-st.dq[i] / o.dt, -a, a);
+          dq_brake[i] = st.dq[i] + o.dt * ddq_brake[i];
+          q_brake[i] = std::clamp(st.q[i] + o.dt * dq_brake[i], r.lower[i], r.upper[i]);
+        }
       }
     }
     const auto t0 = std::chrono::steady_clock::now();
@@ -273,22 +312,38 @@ void run_method(const KinematicTree<double>& model, const ResampledMotion& targe
     if (res.advanced && std::find(o.forced_failures.begin(), o.forced_failures.end(), k) != o.forced_failures.end())
       res.advanced = false, res.status = QpStatus::max_iterations;
     r.step_seconds.push_back(std::chrono::duration<double>(t1 - t0).count());
+    if (res.advanced && P > 1) {
+      // the prediction of this step, from the state before it (the offsets of its QP)
+      const auto& prm = ik.parameterization();
+      const auto alpha = ik.alpha();
+      for (int j = 0; j < P; ++j) {
+        pred_q.col(j) = ik.offsets(0).col(j);
+        pred_dq.col(j) = ik.offsets(1).col(j);
+        pred_ddq.col(j) = ik.offsets(2).col(j);
+        for (int b = 0; b < B; ++b) {
+          pred_q.col(j) += prm.position.C(j, b) * alpha.segment(b * n, n);
+          pred_dq.col(j) += prm.velocity.C(j, b) * alpha.segment(b * n, n);
+          pred_ddq.col(j) += prm.acceleration.C(j, b) * alpha.segment(b * n, n);
+        }
+      }
+      next = 1;  // column 0 is the state the step advanced to
+    }
     if (!res.advanced) {
       ++r.failed_steps;
       if (!r.first_failure) r.first_failure = res.status;
-      RetargetFailure failure{targets.t[k], res.status, {}};
+      next = follow ? next + 1 : P;
+      RetargetFailure failure{targets.t[k], res.status, {}, follow};
       const bool report = static_cast<int>(r.failures.size()) < o.failure_files;
       if (report && !o.failure_dir.empty()) {
         failure.qp_file = o.failure_dir + "/failed_qp_" + to_string(o.method) + "_" + std::to_string(k) + ".json";
         ik.write_problem_json(failure.qp_file);
       }
       if (report && o.failure_warnings)
-        std::fprintf(stderr,
-                     "%spredik retarget: warning: %s step at t = %.4f s: QP %s; braking within the "
-                     "acceleration limits%s%s\n",
+        std::fprintf(stderr, "%spredik retarget: warning: %s step at t = %.4f s: QP %s; %s%s%s\n",
                      o.progress ? "\n" : "", to_string(o.method), targets.t[k],
-                     std::string(to_string(res.status)).c_str(), failure.qp_file.empty() ? "" : ", QP written to ",
-                     failure.qp_file.c_str());
+                     std::string(to_string(res.status)).c_str(),
+                     follow ? "following the previous step's prediction" : "braking within the acceleration limits",
+                     failure.qp_file.empty() ? "" : ", QP written to ", failure.qp_file.c_str());
       r.failures.push_back(std::move(failure));
       ik.reset(targets.t[k + 1], q_brake, dq_brake, ddq_brake);
     }
@@ -463,14 +518,6 @@ struct RetargetMetrics {
   int limit_violations() const { return position_violations + velocity_violations + acceleration_violations; }
 };
 
-/// Relative tolerance of the limit checks: a sample violates a limit L when it is
-/// beyond it by more than tol (1 + |L|). 10x the QP solver's feasibility
-/// tolerance (1e-9 (1 + |bound|)), because the QP bounds its own variables: for
-/// Newmark the joint accelerations, whose bound for a velocity limit carries a
-/// 1 / (gamma dt) factor, so a velocity excess the solver accepts reaches a few
-/// 1e-9 rad/s at limits of about 3 rad/s.
-inline constexpr double retarget_limit_tolerance = 1e-8;
-
 PREDIK_INLINE RetargetMetrics compute_metrics(const RetargetResult& r, double dt,
                                               double limit_tolerance = retarget_limit_tolerance)
 #if PREDIK_RETARGET_DEFINITIONS
@@ -538,11 +585,13 @@ PREDIK_INLINE std::string retarget_failure_notes(const RetargetResult& r, const 
     s << "\nFailed steps of " << to_string(r.method) << ": none.\n";
     return s.str();
   }
-  s << "\nFailed steps of " << to_string(r.method) << " (QP not optimal; the joints braked within their "
-    << "acceleration limits): " << r.failures.size() << "\n\n| t (s) | QP status | QP file |\n| --- | --- | --- |\n";
+  s << "\nFailed steps of " << to_string(r.method) << " (QP not optimal; the state followed the previous step's "
+    << "predicted trajectory where it had one within the limits, else the joints braked within their acceleration "
+    << "limits): " << r.failures.size()
+    << "\n\n| t (s) | QP status | fallback | QP file |\n| --- | --- | --- | --- |\n";
   for (const auto& f : r.failures)
-    s << "| " << f.t << " | " << to_string(f.status) << " | " << (f.qp_file.empty() ? "-" : "`" + f.qp_file + "`")
-      << " |\n";
+    s << "| " << f.t << " | " << to_string(f.status) << " | " << (f.followed_prediction ? "prediction" : "brake")
+      << " | " << (f.qp_file.empty() ? "-" : "`" + f.qp_file + "`") << " |\n";
   return s.str();
 }
 #else
