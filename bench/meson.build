@@ -18,7 +18,7 @@ executable('bench_qp', 'bench_qp.cpp',
 # ---- retarget: IK step time on the shipped humanoid, 60 s clip throughput (bench/bench_retarget.cpp)
 if urdfdom_dep.found()
   executable('bench_retarget', 'bench_retarget.cpp',
-    dependencies: [predik_urdf_dep, benchmark_dep],
+    dependencies: [predik_urdf_dep, benchmark_dep, dependency('nlohmann_json')],
     cpp_args: bench_args)
 endif
 
