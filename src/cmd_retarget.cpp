@@ -7,6 +7,7 @@
 #include <optional>
 #include <string>
 #include <string_view>
+#include <tuple>
 #include <vector>
 
 #include <filesystem>
@@ -17,6 +18,7 @@
 #include "predik/multibody/urdf.hpp"
 #include "predik/retarget/plots.hpp"
 #include "predik/retarget/resample.hpp"
+#include "predik/retarget/sweep.hpp"
 #include "predik/retarget/bvh_map.hpp"
 #include "predik/retarget/driver.hpp"
 #include "predik/retarget/feasibility.hpp"
@@ -121,6 +123,9 @@ struct RetargetArgs {
   int snapshots = 5;
   double max_steps = 1e5;
   double time_scale = 1.0;  ///< t - t0 multiplied by it (> 1: slower)
+  bool sweep = false;
+  std::string sweep_vel = "1e-3,3e-3,1e-2,3e-2,1e-1,3e-1";
+  std::string sweep_acc = "1e-4,3e-4,1e-3,3e-3,1e-2,3e-2,1e-1";
   bool compare = true;
   bool plots = true;
   RetargetOptions options;
@@ -230,6 +235,17 @@ void run_retarget(const RetargetArgs& a) {
       << ", 1000] s (the B-spline's 8 predicted steps of dt = " << o.dt << " s must fit in its 2 knot spans)";
     throw Error(s.str());
   }
+  std::vector<double> sweep_vel, sweep_acc;
+  if (a.sweep) {
+    for (const auto& [option, text, out] : {std::tuple{"--sweep-vel-weights", &a.sweep_vel, &sweep_vel},
+                                            std::tuple{"--sweep-acc-weights", &a.sweep_acc, &sweep_acc}}) {
+      for (const std::string& item : split_list(*text)) {
+        out->push_back(parse_number(option, item));
+        require_range(option, out->back(), 0, 1e12);
+      }
+      if (out->size() > 100) throw Error(std::string(option) + ": at most 100 values");
+    }
+  }
   if (a.snapshots < 1)
     throw Error("--snapshots " + std::to_string(a.snapshots) + ": must be at least 1 (--no-plots skips the figures)");
   o.progress = true;
@@ -294,6 +310,26 @@ void run_retarget(const RetargetArgs& a) {
   std::fflush(stdout);
   const ResampledMotion targets = resample(motion, o.dt);
 
+  if (a.sweep) {
+    const std::vector<SweepRun> runs = retarget_sweep(robot, targets, o, sweep_vel, sweep_acc);
+    write_sweep_csv(a.out + "/sweep.csv", runs);
+    std::printf(
+        "| method | weight | tracking error RMS (mm) | rot. error RMS (deg) | joint acc. RMS (rad/s^2) | "
+        "joint jerk RMS (rad/s^3) | failed steps |\n| --- | --- | --- | --- | --- | --- | --- |\n");
+    for (const auto& r : runs)
+      std::printf("| %s | %s %g | %.2f | %.2f | %.1f | %.0f | %d |\n", to_string(r.method), r.parameter, r.weight,
+                  1e3 * r.position_rms, r.rotation_rms * 180 / std::numbers::pi, r.metrics.acceleration_rms,
+                  r.metrics.jerk_rms, r.metrics.failed_steps);
+    if (a.plots) {
+      const std::string script =
+          write_sweep_plot(a.out, "sweep", a.out + "/sweep.csv", "tracking error against smoothness, " + a.targets);
+      if (!run_gnuplot(script))
+        std::fprintf(stderr, "predik retarget: warning: gnuplot failed or is missing; script left in %s\n",
+                     script.c_str());
+    }
+    std::fprintf(stderr, "predik retarget: %zu sweep runs written to %s/sweep.csv\n", runs.size(), a.out.c_str());
+    return;
+  }
   const RetargetResult main_run = retarget(robot, targets, o);
   const RetargetMetrics main_metrics = compute_metrics(main_run, o.dt);
   write_joints_csv(a.out + "/joints.csv", main_run);
@@ -430,6 +466,12 @@ void add_retarget_commands(Command app) {
   rt.option("--time-scale", ra->time_scale, "multiply the motion's times by S (> 1 slows it down)").show_default();
   rt.option("--snapshots", ra->snapshots, "number of posture snapshots (at most one per IK step)").show_default();
   rt.option("--max-steps", ra->max_steps, "most IK steps of one run (pre-roll and motion), a guard against typos")
+      .show_default();
+  rt.flag("--sweep", ra->sweep,
+          "instead of one run: the standard IK over --sweep-vel-weights, Newmark and the B-spline over "
+          "--sweep-acc-weights (sweep.csv, sweep.png)");
+  rt.option("--sweep-vel-weights", ra->sweep_vel, "velocity weights of the standard IK for --sweep").show_default();
+  rt.option("--sweep-acc-weights", ra->sweep_acc, "acceleration weights of the predictive methods for --sweep")
       .show_default();
   rt.flag("!--no-compare", ra->compare, "do not also run the standard IK for the comparison");
   rt.flag("!--no-plots", ra->plots, "do not write or render the figures");

@@ -27,6 +27,9 @@ if get_option('cli') and urdfdom_dep.found()
     args: ['retarget', '--urdf', hrp4_urdf, '--targets', files('data/tiny.csv'), '--method', 'euler', '--out', meson.current_build_dir() / 'cli_method'])
   test('retarget_cli_tiny', predik_exe, suite: 'retarget',
     args: ['retarget', '--urdf', hrp4_urdf, '--targets', files('data/tiny.csv'), '--pre-roll', '0.1', '--no-plots', '--out', meson.current_build_dir() / 'cli_tiny'])
+  test('retarget_cli_sweep_tiny', predik_exe, suite: 'retarget',
+    args: ['retarget', '--urdf', hrp4_urdf, '--targets', files('data/tiny.csv'), '--pre-roll', '0.1', '--sweep', '--no-plots',
+           '--sweep-vel-weights', '1e-3', '--sweep-acc-weights', '1e-3,1e-2', '--out', meson.current_build_dir() / 'cli_sweep'])
   test('valve_demo_cli_bad_center', predik_exe, suite: 'retarget', should_fail: true,
     args: ['valve-demo', '--out', meson.current_build_dir() / 'bad.csv', '--center', '1,2'])
 endif
@@ -60,6 +63,8 @@ if get_option('cli') and is_variable('check_cli_kinematics')
     'joints_empty': ['--joints \'R_ELBOW_P,\': an empty joint name', ['--urdf', hrp4_urdf, '--targets', tiny_csv, '--joints', 'R_ELBOW_P,']],
     'time_scale_zero': ['--time-scale 0: must be in [0.001, 1000]', ['--urdf', hrp4_urdf, '--targets', tiny_csv, '--time-scale', '0']],
     'time_scale_nan': ['--time-scale nan: must be in [0.001, 1000]', ['--urdf', hrp4_urdf, '--targets', tiny_csv, '--time-scale', 'nan']],
+    'sweep_bad_weight': ['--sweep-acc-weights: \'x\' is not a finite number', ['--urdf', hrp4_urdf, '--targets', tiny_csv, '--sweep', '--sweep-acc-weights', '1e-3,x']],
+    'sweep_negative_weight': ['--sweep-vel-weights -1: must be in [0, 1e+12]', ['--urdf', hrp4_urdf, '--targets', tiny_csv, '--sweep', '--sweep-vel-weights=-1']],
     'targets_directory': ['it is a directory', ['--urdf', hrp4_urdf, '--targets', rdata]],
   }
   foreach name, spec : rt_bad
@@ -92,4 +97,11 @@ if urdfdom_dep.found()
   test_retarget_feasibility = executable('test_retarget_feasibility', 'test_feasibility.cpp',
     link_with: test_main, dependencies: [test_deps, predik_lib_dep, dependency('nlohmann_json')], cpp_args: test_args)
   test('retarget_feasibility', test_retarget_feasibility, suite: 'retarget')
+endif
+
+# the weight sweep (tracking error against smoothness per method and weight)
+if urdfdom_dep.found()
+  test_retarget_sweep = executable('test_retarget_sweep', 'test_sweep.cpp',
+    link_with: test_main, dependencies: [test_deps, predik_lib_dep], cpp_args: test_args)
+  test('retarget_sweep', test_retarget_sweep, suite: 'retarget')
 endif

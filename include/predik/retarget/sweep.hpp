@@ -1,0 +1,135 @@
+#pragma once
+/// \file
+/// A sweep of the smoothing weight of each retargeting method: the standard IK
+/// over its velocity weight (the baseline), Newmark-beta and B-splines over
+/// their acceleration weight; per run the tracking error, RMS joint
+/// acceleration and RMS joint jerk (the fronts of the smoothness / tracking
+/// trade-off), as a CSV and a gnuplot figure.
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "predik/retarget/driver.hpp"
+#include "predik/retarget/plots.hpp"
+
+namespace predik {
+
+struct SweepRun {
+  RetargetMethod method = RetargetMethod::standard;
+  const char* parameter = "";  ///< "vel_weight" or "acc_weight"
+  double weight = 0;
+  double position_rms = 0;  ///< m, RMS over the tracked frames and instants
+  double rotation_rms = 0;  ///< rad, likewise (pose tasks only; 0 if none)
+  RetargetMetrics metrics;
+};
+
+/// The frames the tracking error is taken over: those of the largest task
+/// weight (with a map, the hands; the elbows' low-weight rows are left out).
+inline std::vector<std::size_t> sweep_tracked_frames(const std::vector<std::string>& frames, const RetargetOptions& o) {
+  std::vector<double> weight(frames.size(), 1.0);
+  double top = 0;
+  for (std::size_t f = 0; f < frames.size(); ++f) {
+    for (const auto& ft : o.frame_tasks)
+      if (ft.frame == frames[f]) weight[f] = ft.weight;
+    top = std::max(top, weight[f]);
+  }
+  std::vector<std::size_t> out;
+  for (std::size_t f = 0; f < frames.size(); ++f)
+    if (weight[f] == top) out.push_back(f);
+  return out;
+}
+
+/// Runs the standard IK for each of `velocity_weights` (its velocity weight)
+/// and Newmark and the B-spline for each of `acceleration_weights` (their
+/// acceleration weight), the other settings from `o`.
+inline std::vector<SweepRun> retarget_sweep(const KinematicTree<double>& model, const ResampledMotion& targets,
+                                            RetargetOptions o, const std::vector<double>& velocity_weights,
+                                            const std::vector<double>& acceleration_weights) {
+  const std::vector<std::size_t> tracked = sweep_tracked_frames(targets.frames, o);
+  std::vector<SweepRun> runs;
+  const auto run = [&](RetargetMethod method, const char* parameter, double w) {
+    RetargetOptions ro = o;
+    ro.method = method;
+    (method == RetargetMethod::standard ? ro.velocity_weight : ro.acceleration_weight) = w;
+    const RetargetResult r = retarget(model, targets, ro);
+    SweepRun s;
+    s.method = method;
+    s.parameter = parameter;
+    s.weight = w;
+    s.metrics = compute_metrics(r, o.dt);
+    const Eigen::Index rows = r.position_error.rows();
+    double p = 0, q = 0, count = 0;
+    for (std::size_t f : tracked) {
+      const auto c = static_cast<Eigen::Index>(f);
+      p += r.position_error.col(c).tail(rows - 1).squaredNorm();
+      q += r.rotation_error.col(c).tail(rows - 1).squaredNorm();
+      count += static_cast<double>(rows - 1);
+    }
+    s.position_rms = count > 0 ? std::sqrt(p / count) : 0.0;
+    s.rotation_rms = count > 0 ? std::sqrt(q / count) : 0.0;
+    runs.push_back(s);
+  };
+  for (double w : velocity_weights) run(RetargetMethod::standard, "vel_weight", w);
+  for (RetargetMethod m : {RetargetMethod::newmark, RetargetMethod::bspline})
+    for (double w : acceleration_weights) run(m, "acc_weight", w);
+  return runs;
+}
+
+/// method,parameter,weight,pos_err_rms_mm,rot_err_rms_deg,acc_rms,jerk_rms,acc_peak,failed_steps,limit_violations
+inline void write_sweep_csv(const std::string& path, const std::vector<SweepRun>& runs) {
+  std::ofstream out(path);
+  if (!out) throw std::runtime_error("cannot write '" + path + "'");
+  out << "method,parameter,weight,pos_err_rms_mm,rot_err_rms_deg,acc_rms,jerk_rms,acc_peak,failed_steps,"
+         "limit_violations\n";
+  out.precision(8);
+  for (const auto& r : runs)
+    out << to_string(r.method) << ',' << r.parameter << ',' << r.weight << ',' << 1e3 * r.position_rms << ','
+        << r.rotation_rms * 180.0 / 3.14159265358979323846 << ',' << r.metrics.acceleration_rms << ','
+        << r.metrics.jerk_rms << ',' << r.metrics.acceleration_peak << ',' << r.metrics.failed_steps << ','
+        << r.metrics.limit_violations() << '\n';
+  if (!out) throw std::runtime_error("error while writing '" + path + "'");
+}
+
+/// Writes `dir/stem.gp` rendering `dir/stem.png` from the CSV `csv`: tracking
+/// error against RMS joint acceleration and against RMS joint jerk, one line
+/// per method through its weights, each point labelled with its weight.
+inline std::string write_sweep_plot(const std::string& dir, const std::string& stem, const std::string& csv,
+                                    const std::string& title) {
+  const std::string script = dir + "/" + stem + ".gp";
+  std::ofstream gp(script);
+  if (!gp) throw std::runtime_error("cannot write '" + script + "'");
+  const std::string data = detail::gnuplot_quote(csv);
+  gp << "# generated by predik retarget --sweep: tracking error against smoothness, per method and weight\n"
+     << "set terminal pngcairo noenhanced size 1200,520 font 'sans,9'\n"
+     << "set output " << detail::gnuplot_quote(dir + "/" + stem + ".png") << "\n"
+     << "set datafile separator ','\n"
+     << "set multiplot layout 1,2 title " << detail::gnuplot_quote(title) << "\n"
+     << "set grid\nset logscale xy\nset key top right\n"
+     << "set ylabel 'tracking error, position RMS (mm)'\n";
+  const char* methods[] = {"standard", "newmark", "bspline"};
+  const char* colours[] = {"#7f7f7f", "#1f77b4", "#d62728"};
+  for (int panel = 0; panel < 2; ++panel) {
+    const int column = panel == 0 ? 6 : 7;
+    gp << "set xlabel '" << (panel == 0 ? "RMS joint acceleration (rad/s^2)" : "RMS joint jerk (rad/s^3)") << "'\n"
+       << "plot ";
+    for (int m = 0; m < 3; ++m) {
+      const std::string sel =
+          std::string("(strcol(1) eq '") + methods[m] + "' ? $" + std::to_string(column) + " : NaN)";
+      gp << (m ? ", \\\n     " : "") << data << " skip 1 using " << sel << ":4 with linespoints lw 1.5 pt 7 lc rgb '"
+         << colours[m] << "' title '" << methods[m] << (m == 0 ? " (vel. weight)" : " (acc. weight)") << "', \\\n     "
+         << data << " skip 1 using " << sel
+         << ":4:(sprintf('%g', $3)) with labels offset 0.8,0.6 font 'sans,7' tc rgb '" << colours[m] << "' notitle";
+    }
+    gp << "\n";
+  }
+  gp << "unset multiplot\n";
+  if (!gp) throw std::runtime_error("error while writing '" + script + "'");
+  return script;
+}
+
+}  // namespace predik
