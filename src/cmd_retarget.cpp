@@ -183,6 +183,12 @@ void write_snapshots(const KinematicTree<double>& robot, const RetargetResult& r
     std::fprintf(stderr, "predik retarget: warning: gnuplot failed or is missing; script left in %s\n", script.c_str());
 }
 
+std::string fmt_number(double x) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%g", x);
+  return text;
+}
+
 /// The joints of a run with the largest RMS acceleration, labelled with their name and it, for the velocity plot.
 std::vector<VelocityPanel::Joint> roughest_highlight(const RetargetResult& r, double dt) {
   std::vector<VelocityPanel::Joint> out;
@@ -322,7 +328,9 @@ void run_retarget(const RetargetArgs& a) {
                   r.metrics.jerk_rms, r.metrics.failed_steps);
     if (a.plots) {
       const std::string script =
-          write_sweep_plot(a.out, "sweep", a.out + "/sweep.csv", "tracking error against smoothness, " + a.targets);
+          write_sweep_plot(a.out, "sweep", a.out + "/sweep.csv",
+                           "tracking error against smoothness: " + a.urdf + ", " + a.targets +
+                               (a.time_scale != 1.0 ? ", --time-scale " + fmt_number(a.time_scale) : std::string()));
       if (!run_gnuplot(script))
         std::fprintf(stderr, "predik retarget: warning: gnuplot failed or is missing; script left in %s\n",
                      script.c_str());
