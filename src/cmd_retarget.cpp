@@ -7,6 +7,7 @@
 #include <optional>
 #include <string>
 #include <string_view>
+#include <tuple>
 #include <vector>
 
 #include <filesystem>
@@ -17,8 +18,11 @@
 #include "predik/multibody/urdf.hpp"
 #include "predik/retarget/plots.hpp"
 #include "predik/retarget/resample.hpp"
+#include "predik/retarget/sweep.hpp"
 #include "predik/retarget/bvh_map.hpp"
 #include "predik/retarget/driver.hpp"
+#include "predik/retarget/feasibility.hpp"
+#include "predik/retarget/joint_selection.hpp"
 #include "predik/retarget/target_csv.hpp"
 #include "predik/retarget/valve_demo.hpp"
 
@@ -115,8 +119,13 @@ struct RetargetArgs {
   std::string method = "newmark";
   std::string tasks = "pose";
   std::string out = "retarget_out";
+  std::string joints = "paths";  ///< paths | all | NAME,NAME,...
   int snapshots = 5;
   double max_steps = 1e5;
+  double time_scale = 1.0;  ///< t - t0 multiplied by it (> 1: slower)
+  bool sweep = false;
+  std::string sweep_vel = "1e-3,3e-3,1e-2,3e-2,1e-1,3e-1";
+  std::string sweep_acc = "1e-4,3e-4,1e-3,3e-3,1e-2,3e-2,1e-1";
   bool compare = true;
   bool plots = true;
   RetargetOptions options;
@@ -174,6 +183,23 @@ void write_snapshots(const KinematicTree<double>& robot, const RetargetResult& r
     std::fprintf(stderr, "predik retarget: warning: gnuplot failed or is missing; script left in %s\n", script.c_str());
 }
 
+std::string fmt_number(double x) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%g", x);
+  return text;
+}
+
+/// The joints of a run with the largest RMS acceleration, labelled with their name and it, for the velocity plot.
+std::vector<VelocityPanel::Joint> roughest_highlight(const RetargetResult& r, double dt) {
+  std::vector<VelocityPanel::Joint> out;
+  for (const auto& [index, rms] : roughest_joints(r.dq, dt, 6)) {
+    char label[160];
+    std::snprintf(label, sizeof label, "%s (%.3g rad/s^2)", r.joint_names[index].c_str(), rms);
+    out.push_back({index, label});
+  }
+  return out;
+}
+
 /// What went wrong in a run, as a phrase ("newmark: 12 of 2400 IK steps failed (first: infeasible)"), or "".
 std::string run_failures(const RetargetResult& r) {
   std::ostringstream s;
@@ -208,11 +234,23 @@ void run_retarget(const RetargetArgs& a) {
   if (!(o.acceleration_limit > 0)) throw Error("--acc-limit: must be positive (inf: no limit)");
   require_range("--pre-roll", o.pre_roll, 0, 1e6, " s");
   require_range("--max-steps", a.max_steps, 1, 1e12);
+  require_range("--time-scale", a.time_scale, 1e-3, 1e3);
   if (o.method == RetargetMethod::bspline && !(o.knot_spacing >= 4 * o.dt && o.knot_spacing <= 1e3)) {
     std::ostringstream s;
     s << "--knot-spacing " << o.knot_spacing << ": must be in [4 dt, 1000] s = [" << 4 * o.dt
       << ", 1000] s (the B-spline's 8 predicted steps of dt = " << o.dt << " s must fit in its 2 knot spans)";
     throw Error(s.str());
+  }
+  std::vector<double> sweep_vel, sweep_acc;
+  if (a.sweep) {
+    for (const auto& [option, text, out] : {std::tuple{"--sweep-vel-weights", &a.sweep_vel, &sweep_vel},
+                                            std::tuple{"--sweep-acc-weights", &a.sweep_acc, &sweep_acc}}) {
+      for (const std::string& item : split_list(*text)) {
+        out->push_back(parse_number(option, item));
+        require_range(option, out->back(), 0, 1e12);
+      }
+      if (out->size() > 100) throw Error(std::string(option) + ": at most 100 values");
+    }
   }
   if (a.snapshots < 1)
     throw Error("--snapshots " + std::to_string(a.snapshots) + ": must be at least 1 (--no-plots skips the figures)");
@@ -221,18 +259,33 @@ void run_retarget(const RetargetArgs& a) {
   if (robot.nv() == 0)
     throw Error(a.urdf + ": the robot has no moving joint (all " + std::to_string(robot.joints().size()) +
                 " joints are fixed), nothing to retarget");
+  if (a.joints == "paths") {
+    o.joint_selection = RetargetJoints::task_paths;
+  } else if (a.joints == "all") {
+    o.joint_selection = RetargetJoints::all;
+  } else {
+    o.joint_selection = RetargetJoints::listed;
+    o.joints = split_list(a.joints);
+    for (const auto& name : o.joints)
+      if (name.empty()) throw Error("--joints '" + a.joints + "': an empty joint name (expected paths, all or A,B,C)");
+    try {
+      named_coordinates(robot, o.joints);
+    } catch (const std::invalid_argument& e) {
+      throw Error(std::string("--joints: ") + e.what());
+    }
+  }
   std::optional<BvhTargets> from_bvh;
   if (!a.bvh.empty()) {
     from_bvh = read_bvh_targets(a.bvh, a.map, robot);
     o.frame_tasks = from_bvh->tasks;
-    std::printf("%s", bvh_target_table(*from_bvh).c_str());
   }
-  const TargetMotion motion = from_bvh ? from_bvh->motion : read_target_csv(a.targets);
+  TargetMotion motion = from_bvh ? from_bvh->motion : read_target_csv(a.targets);
   for (const auto& name : motion.frames) {
     bool found = false;
     for (const auto& link : robot.links()) found = found || link.name == name;
     if (!found) throw Error(a.targets + ": target frame '" + name + "' is not a link of the robot in " + a.urdf);
   }
+  if (a.time_scale != 1.0) scale_motion_time(motion, a.time_scale);
   const double span = motion.t.back() - motion.t.front();
   const double run_steps = std::ceil(o.pre_roll / o.dt) + std::floor(span / o.dt);
   if (!(run_steps <= a.max_steps)) {
@@ -253,8 +306,38 @@ void run_retarget(const RetargetArgs& a) {
     throw Error(s.str());
   }
   make_output_dir("--out", a.out);
+  if (from_bvh) std::printf("%s", bvh_target_table(*from_bvh).c_str());
+  const std::vector<TargetFeasibility> feasibility = target_feasibility(
+      robot, motion,
+      o.joint_selection == RetargetJoints::listed ? named_coordinates(robot, o.joints) : std::vector<Eigen::Index>{});
+  const std::string feasibility_text = feasibility_table(feasibility);
+  std::printf("feasibility of the targets%s:\n%s", a.time_scale != 1.0 ? " (after --time-scale)" : "",
+              feasibility_text.c_str());
+  std::fflush(stdout);
   const ResampledMotion targets = resample(motion, o.dt);
 
+  if (a.sweep) {
+    const std::vector<SweepRun> runs = retarget_sweep(robot, targets, o, sweep_vel, sweep_acc);
+    write_sweep_csv(a.out + "/sweep.csv", runs);
+    std::printf(
+        "| method | weight | tracking error RMS (mm) | rot. error RMS (deg) | joint acc. RMS (rad/s^2) | "
+        "joint jerk RMS (rad/s^3) | failed steps |\n| --- | --- | --- | --- | --- | --- | --- |\n");
+    for (const auto& r : runs)
+      std::printf("| %s | %s %g | %.2f | %.2f | %.1f | %.0f | %d |\n", to_string(r.method), r.parameter, r.weight,
+                  1e3 * r.position_rms, r.rotation_rms * 180 / std::numbers::pi, r.metrics.acceleration_rms,
+                  r.metrics.jerk_rms, r.metrics.failed_steps);
+    if (a.plots) {
+      const std::string script =
+          write_sweep_plot(a.out, "sweep", a.out + "/sweep.csv",
+                           "tracking error against smoothness: " + a.urdf + ", " + a.targets +
+                               (a.time_scale != 1.0 ? ", --time-scale " + fmt_number(a.time_scale) : std::string()));
+      if (!run_gnuplot(script))
+        std::fprintf(stderr, "predik retarget: warning: gnuplot failed or is missing; script left in %s\n",
+                     script.c_str());
+    }
+    std::fprintf(stderr, "predik retarget: %zu sweep runs written to %s/sweep.csv\n", runs.size(), a.out.c_str());
+    return;
+  }
   const RetargetResult main_run = retarget(robot, targets, o);
   const RetargetMetrics main_metrics = compute_metrics(main_run, o.dt);
   write_joints_csv(a.out + "/joints.csv", main_run);
@@ -270,9 +353,14 @@ void run_retarget(const RetargetArgs& a) {
     const std::string f = run_failures(standard);
     if (!f.empty()) failures += (failures.empty() ? "" : "; ") + f;
     write_joints_csv(a.out + "/joints_standard.csv", standard);
-    panels.push_back({a.out + "/joints_standard.csv", "standard IK"});
+    panels.push_back({a.out + "/joints_standard.csv",
+                      "standard IK (in colour: the 6 joints of largest RMS acceleration)",
+                      roughest_highlight(standard, o.dt)});
   }
-  panels.push_back({a.out + "/joints.csv", std::string("predictive IK, ") + to_string(o.method)});
+  panels.push_back(
+      {a.out + "/joints.csv",
+       std::string("predictive IK, ") + to_string(o.method) + " (in colour: the 6 joints of largest RMS acceleration)",
+       roughest_highlight(main_run, o.dt)});
 
   std::ofstream md(a.out + "/metrics.md");
   if (!md) throw Error("cannot write '" + a.out + "/metrics.md'");
@@ -285,6 +373,13 @@ void run_retarget(const RetargetArgs& a) {
   md << "; K = " << o.gain << ", lambda = " << o.slack_weight << ", Q_qdot = " << o.velocity_weight
      << " I, Q_qddot = " << o.acceleration_weight << " I (not for the standard IK)"
      << ", Q_q = " << o.posture_weight << " I\n"
+     << "- QP variables: " << main_run.qp_joints.size() << " of " << robot.nv() << " joints ("
+     << (o.joint_selection == RetargetJoints::task_paths ? "the task frames' root paths"
+         : o.joint_selection == RetargetJoints::all      ? "all"
+                                                         : "--joints")
+     << "):";
+  for (const auto& j : main_run.qp_joints) md << " `" << j << "`";
+  md << "\n"
      << "- initial posture: " << main_run.initial_posture << "\n"
      << "- errors are against the (resampled) targets; acceleration and jerk are finite differences of the joint "
         "velocities; a limit violation is a (joint, instant) outside its position, velocity or acceleration limit\n\n"
@@ -292,6 +387,14 @@ void run_retarget(const RetargetArgs& a) {
   if (standard_metrics) md << metrics_row("standard", *standard_metrics);
   md << metrics_row(to_string(o.method), main_metrics);
   md << retarget_failure_notes(main_run, main_metrics);
+  md << "\n## Feasibility of the targets (before solving)\n\n"
+     << "Reach: distance of the target from the root joint of the frame's own chain over the chain's length "
+        "along its joints, at the rest pose. Allowed speed: the fastest the frame can move at the rest pose with "
+        "its chain's QP joints within their velocity limits (linear and angular)."
+     << (a.time_scale != 1.0 ? " Times multiplied by --time-scale " + std::to_string(a.time_scale) + "."
+                             : std::string())
+     << "\n\n"
+     << feasibility_text;
   md << "\nPeak joint acceleration of " << to_string(o.method) << ": joint `"
      << main_run.joint_names[main_metrics.acceleration_peak_joint] << "` at t = " << main_metrics.acceleration_peak_time
      << " s.\n";
@@ -352,6 +455,10 @@ void add_retarget_commands(Command app) {
   rt.option("--method", ra->method, "standard | newmark | bspline").show_default();
   rt.option("--tasks", ra->tasks, "position | pose").show_default();
   rt.option("--out", ra->out, "output directory").show_default();
+  rt.option("--joints", ra->joints,
+            "QP variables: paths (the joints on the task frames' root paths), all, or NAME,NAME,... (the others "
+            "hold their initial posture)")
+      .show_default();
   rt.option("--dt", ra->options.dt, "IK time step, s").show_default();
   rt.option("--gain", ra->options.gain, "K of the error dynamics, 1/s").show_default();
   rt.option("--slack-weight", ra->options.slack_weight, "lambda of the position rows").show_default();
@@ -364,8 +471,15 @@ void add_retarget_commands(Command app) {
       .show_default();
   rt.option("--knot-spacing", ra->options.knot_spacing, "B-spline h, s").show_default();
   rt.option("--pre-roll", ra->options.pre_roll, "s of standard IK onto the first target before t0").show_default();
+  rt.option("--time-scale", ra->time_scale, "multiply the motion's times by S (> 1 slows it down)").show_default();
   rt.option("--snapshots", ra->snapshots, "number of posture snapshots (at most one per IK step)").show_default();
   rt.option("--max-steps", ra->max_steps, "most IK steps of one run (pre-roll and motion), a guard against typos")
+      .show_default();
+  rt.flag("--sweep", ra->sweep,
+          "instead of one run: the standard IK over --sweep-vel-weights, Newmark and the B-spline over "
+          "--sweep-acc-weights (sweep.csv, sweep.png)");
+  rt.option("--sweep-vel-weights", ra->sweep_vel, "velocity weights of the standard IK for --sweep").show_default();
+  rt.option("--sweep-acc-weights", ra->sweep_acc, "acceleration weights of the predictive methods for --sweep")
       .show_default();
   rt.flag("!--no-compare", ra->compare, "do not also run the standard IK for the comparison");
   rt.flag("!--no-plots", ra->plots, "do not write or render the figures");

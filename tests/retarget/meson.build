@@ -27,6 +27,9 @@ if get_option('cli') and urdfdom_dep.found()
     args: ['retarget', '--urdf', hrp4_urdf, '--targets', files('data/tiny.csv'), '--method', 'euler', '--out', meson.current_build_dir() / 'cli_method'])
   test('retarget_cli_tiny', predik_exe, suite: 'retarget',
     args: ['retarget', '--urdf', hrp4_urdf, '--targets', files('data/tiny.csv'), '--pre-roll', '0.1', '--no-plots', '--out', meson.current_build_dir() / 'cli_tiny'])
+  test('retarget_cli_sweep_tiny', predik_exe, suite: 'retarget',
+    args: ['retarget', '--urdf', hrp4_urdf, '--targets', files('data/tiny.csv'), '--pre-roll', '0.1', '--sweep', '--no-plots',
+           '--sweep-vel-weights', '1e-3', '--sweep-acc-weights', '1e-3,1e-2', '--out', meson.current_build_dir() / 'cli_sweep'])
   test('valve_demo_cli_bad_center', predik_exe, suite: 'retarget', should_fail: true,
     args: ['valve-demo', '--out', meson.current_build_dir() / 'bad.csv', '--center', '1,2'])
 endif
@@ -56,6 +59,12 @@ if get_option('cli') and is_variable('check_cli_kinematics')
     'gain': ['--gain 1e+300: must be in [0, 1e+06] 1/s', ['--urdf', hrp4_urdf, '--targets', tiny_csv, '--gain', '1e300']],
     'huge_quaternion': ['huge_quaternion.csv:3: frame \'l_hand\': quaternion norm inf is too large', ['--urdf', hrp4_urdf, '--targets', rdata / 'huge_quaternion.csv']],
     'huge_position': ['huge_position.csv:3: column 3 (\'l_hand.py\'): position 1e+300 m is out of range', ['--urdf', hrp4_urdf, '--targets', rdata / 'huge_position.csv']],
+    'joints_unknown': ['--joints: the robot has no joint \'R_ELBOW\' (its moving joints: CHEST_P,', ['--urdf', hrp4_urdf, '--targets', tiny_csv, '--joints', 'R_ELBOW_P,R_ELBOW']],
+    'joints_empty': ['--joints \'R_ELBOW_P,\': an empty joint name', ['--urdf', hrp4_urdf, '--targets', tiny_csv, '--joints', 'R_ELBOW_P,']],
+    'time_scale_zero': ['--time-scale 0: must be in [0.001, 1000]', ['--urdf', hrp4_urdf, '--targets', tiny_csv, '--time-scale', '0']],
+    'time_scale_nan': ['--time-scale nan: must be in [0.001, 1000]', ['--urdf', hrp4_urdf, '--targets', tiny_csv, '--time-scale', 'nan']],
+    'sweep_bad_weight': ['--sweep-acc-weights: \'x\' is not a finite number', ['--urdf', hrp4_urdf, '--targets', tiny_csv, '--sweep', '--sweep-acc-weights', '1e-3,x']],
+    'sweep_negative_weight': ['--sweep-vel-weights -1: must be in [0, 1e+12]', ['--urdf', hrp4_urdf, '--targets', tiny_csv, '--sweep', '--sweep-vel-weights=-1']],
     'targets_directory': ['it is a directory', ['--urdf', hrp4_urdf, '--targets', rdata]],
   }
   foreach name, spec : rt_bad
@@ -74,4 +83,25 @@ if get_option('cli') and is_variable('check_cli_kinematics')
     test('valve_demo_cli_bad_' + name, check_cli_kinematics, suite: 'retarget',
       args: ['--expect-error', spec[0], predik_exe, 'valve-demo', '--out', meson.current_build_dir() / 'vd_bad.csv'] + spec[1])
   endforeach
+endif
+
+# only the joints on the task frames' root paths (or a list) are QP variables
+if urdfdom_dep.found()
+  test_retarget_joints = executable('test_retarget_joints', 'test_joint_selection.cpp',
+    link_with: test_main, dependencies: [test_deps, predik_lib_dep], cpp_args: test_args)
+  test('retarget_joints', test_retarget_joints, suite: 'retarget')
+endif
+
+# feasibility of a target motion before solving: reach of each frame's chain, peak speeds against the limits
+if urdfdom_dep.found()
+  test_retarget_feasibility = executable('test_retarget_feasibility', 'test_feasibility.cpp',
+    link_with: test_main, dependencies: [test_deps, predik_lib_dep, dependency('nlohmann_json')], cpp_args: test_args)
+  test('retarget_feasibility', test_retarget_feasibility, suite: 'retarget')
+endif
+
+# the weight sweep (tracking error against smoothness per method and weight)
+if urdfdom_dep.found()
+  test_retarget_sweep = executable('test_retarget_sweep', 'test_sweep.cpp',
+    link_with: test_main, dependencies: [test_deps, predik_lib_dep], cpp_args: test_args)
+  test('retarget_sweep', test_retarget_sweep, suite: 'retarget')
 endif
