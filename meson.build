@@ -55,3 +55,6 @@ endif
 if get_option('benchmarks')
   subdir('bench')
 endif
+if not get_option('python').disabled()
+  subdir('python')
+endif

@@ -13,6 +13,8 @@ run_suite() {  # name, build dir, meson setup args...
   local name=$1 dir=$2; shift 2
   if [ ! -f "$dir/build.ninja" ]; then
     meson setup "$dir" "$@" >/dev/null || { echo "meson setup failed for $name"; failed=$((failed + 1)); return; }
+  else
+    meson configure "$dir" "$@" >/dev/null || { echo "meson configure failed for $name"; failed=$((failed + 1)); return; }
   fi
   ninja -C "$dir" -j "$jobs" >"$dir/build.out" 2>&1 || { tail -50 "$dir/build.out"; echo "build failed for $name"; failed=$((failed + 1)); return; }
   meson test -C "$dir" --print-errorlogs --num-processes "$jobs" --timeout-multiplier 4 | tee "$dir/test.out"
@@ -24,7 +26,9 @@ run_suite() {  # name, build dir, meson setup args...
   echo "[$name] ${ok:-0} test programs passed, ${fail:-0} failed"
   passed=$((passed + ${ok:-0})); failed=$((failed + ${fail:-0}))
 }
-run_suite release build-test -Doptimization=2 -Ddebug=false -Db_ndebug=false -Dwerror=true
+# the release pass also builds the Python package for Debian's interpreter and runs its pytest suite (one test)
+run_suite release build-test -Doptimization=2 -Ddebug=false -Db_ndebug=false -Dwerror=true \
+  -Dpython=enabled -Dpython_interpreter=/usr/bin/python3
 # UBSan's null and alignment checks are left out: on Eigen's code they double the
 # compile time of every file, and AddressSanitizer already stops on a null or
 # wild access; the other checks (overflow, float-to-int, shifts, bounds, ...) stay.
