@@ -23,18 +23,20 @@ predik_nlopt_dep = declare_dependency(dependencies: [predik_dep, nlopt_dep],
 meson.override_dependency('predik-urdf', predik_urdf_dep)
 meson.override_dependency('predik-nlopt', predik_nlopt_dep)
 
-install_subdir('include/predik', install_dir: get_option('includedir'))
 fs = import('fs')
-if fs.exists('data/robots/hrp4_upper.urdf')
-  install_data('data/robots/hrp4_upper.urdf', install_dir: get_option('datadir') / 'predik' / 'robots')
-endif
+if get_option('install_cpp')
+  install_subdir('include/predik', install_dir: get_option('includedir'))
+  if fs.exists('data/robots/hrp4_upper.urdf')
+    install_data('data/robots/hrp4_upper.urdf', install_dir: get_option('datadir') / 'predik' / 'robots')
+  endif
 
-pkg = import('pkgconfig')
-pkg.generate(name: 'predik',
-  description: 'Predictive inverse kinematics (header-only C++20)',
-  version: meson.project_version(),
-  requires: ['eigen3'],
-  subdirs: [])
+  pkg = import('pkgconfig')
+  pkg.generate(name: 'predik',
+    description: 'Predictive inverse kinematics (header-only C++20)',
+    version: meson.project_version(),
+    requires: ['eigen3'],
+    subdirs: [])
+endif
 
 # Test data in the repository: real robot models (data/robots) and reference QPs (tests/data/qp).
 robots_dir = meson.project_source_root() / 'data' / 'robots'

@@ -17,7 +17,7 @@ predik_lib = static_library('predik', predik_lib_src,
   include_directories: include_directories('..'),
   cpp_args: ['-DPREDIK_SEPARATE_COMPILATION=1'],
   dependencies: predik_lib_deps,
-  install: true)
+  install: get_option('install_cpp'))
 # Link this instead of predik_dep for the compiled part: it sets the macro for
 # every file of the program (and brings urdfdom / NLopt when they were found).
 predik_lib_dep = declare_dependency(link_with: predik_lib, compile_args: ['-DPREDIK_SEPARATE_COMPILATION=1'],
