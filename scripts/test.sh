@@ -17,7 +17,8 @@ run_suite() {  # name, build dir, meson setup args...
     meson configure "$dir" "$@" >/dev/null || { echo "meson configure failed for $name"; failed=$((failed + 1)); return; }
   fi
   ninja -C "$dir" -j "$jobs" >"$dir/build.out" 2>&1 || { tail -50 "$dir/build.out"; echo "build failed for $name"; failed=$((failed + 1)); return; }
-  meson test -C "$dir" --print-errorlogs --num-processes "$jobs" --timeout-multiplier 4 | tee "$dir/test.out"
+  meson test -C "$dir" --print-errorlogs --num-processes "$jobs" --timeout-multiplier "${TIMEOUT_MULTIPLIER:-4}" |
+    tee "$dir/test.out"
   local rc=${PIPESTATUS[0]} ok fail
   # meson's summary: "Ok: N", "Expected Fail: N" count as passed; "Fail", "Timeout", "Unexpected Pass" as failed.
   ok=$(grep -E '^(Ok|Expected Fail):' "$dir/test.out" | awk '{s += $NF} END {print s + 0}')
@@ -32,9 +33,11 @@ run_suite release build-test -Doptimization=2 -Ddebug=false -Db_ndebug=false -Dw
 # UBSan's null and alignment checks are left out: on Eigen's code they double the
 # compile time of every file, and AddressSanitizer already stops on a null or
 # wild access; the other checks (overflow, float-to-int, shifts, bounds, ...) stay.
+# -O0: a third of -O1's compile time on the Eigen-heavy files; the tests run
+# slower there, hence the longer timeouts.
 if [ "${PREDIK_SKIP_SANITIZERS:-0}" != 1 ]; then
-  ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
-    run_suite sanitizers build-asan -Doptimization=1 -Ddebug=false -Db_ndebug=false -Dwerror=true \
+  ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 TIMEOUT_MULTIPLIER=10 \
+    run_suite sanitizers build-asan -Doptimization=0 -Ddebug=false -Db_ndebug=false -Dwerror=true \
       -Db_sanitize=address,undefined -Dcpp_link_args=-fsanitize=float-cast-overflow \
       "-Dcpp_args=-fsanitize=float-cast-overflow -fno-sanitize=null,alignment" \
       -Db_lundef=false -Dcli=true -Dexamples=false

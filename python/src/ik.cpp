@@ -14,6 +14,7 @@
 
 #include "common.hpp"
 #include "predik/ik/predictive_ik.hpp"
+#include "predik/io/qp_json_write.hpp"
 #include "predik/qp/active_set.hpp"
 #include "predik/trajectory/trajectory.hpp"
 
@@ -206,7 +207,7 @@ class IkBase {
   virtual const Eigen::VectorXd& q() const = 0;
   virtual const Eigen::VectorXd& dq() const = 0;
   virtual const Eigen::VectorXd& ddq() const = 0;
-  virtual const Vector6& task_error(std::size_t task) const = 0;
+  virtual Vector6 task_error(std::size_t task) const = 0;
   virtual const QpProblem<double>& problem() const = 0;
   virtual void write_problem_json(const std::string& path) const = 0;
   virtual Eigen::Index num_variables() const = 0;
@@ -252,9 +253,9 @@ class IkImpl final : public IkBase {
   const Eigen::VectorXd& q() const override { return ik_.state().q; }
   const Eigen::VectorXd& dq() const override { return ik_.state().dq; }
   const Eigen::VectorXd& ddq() const override { return ik_.state().ddq; }
-  const Vector6& task_error(std::size_t task) const override { return ik_.task_error(task); }
+  Vector6 task_error(std::size_t task) const override { return ik_.task_error(task); }
   const QpProblem<double>& problem() const override { return ik_.problem(); }
-  void write_problem_json(const std::string& path) const override { ik_.write_problem_json(path); }
+  void write_problem_json(const std::string& path) const override { predik::write_qp_json(path, ik_.problem()); }
   Eigen::Index num_variables() const override { return ik_.num_variables(); }
   Eigen::Index num_rows() const override { return ik_.num_rows(); }
   QpSettings& solver_settings() override { return ik_.solver().settings(); }

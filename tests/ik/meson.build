@@ -1,7 +1,8 @@
 # tests of the ik layer (trajectory parameterizations, future Jacobians, error dynamics, PredictiveIK)
 # The PredictiveIK TUs build with -O1: half the compile time of -O2 (about 35 s instead of 72 s of CPU
 # for test_ik.cpp), and the suites still run in about a second.
-ik_fast_build = ['optimization=1']
+# -O1 in the optimized pass; the sanitizer pass compiles at -O0 (a third of the compile time of -O1)
+ik_fast_build = get_option('b_sanitize') == 'none' ? ['optimization=1'] : []
 test('ik_trajectory',
   executable('test_ik_trajectory', 'test_trajectory.cpp',
     link_with: test_main, dependencies: test_deps, cpp_args: test_args),

@@ -2,7 +2,8 @@
 # They build at -O1: the Jet instantiations are what costs, and -O1 compiles them
 # about a fifth faster than -O2 while the suites still run in seconds. The heavy
 # files are split (one test case family per file) so that none takes long.
-kinematics_build = ['optimization=1']
+# -O1 in the optimized pass; the sanitizer pass compiles at -O0 (a third of the compile time of -O1)
+kinematics_build = get_option('b_sanitize') == 'none' ? ['optimization=1'] : []
 kinematics_tests = {
   'kinematics_spatial_cmtm': ['test_spatial_cmtm.cpp'],
   'kinematics_jacobians_chain': ['test_jacobians_chain.cpp'],

@@ -26,7 +26,9 @@ class JointValues {
   JointValues() = default;
   JointValues(Scalar value) : scalar_(value), kind_(Kind::scalar) {}  // NOLINT: a scalar broadcasts
   template <class Derived>
-  JointValues(const Eigen::MatrixBase<Derived>& values) : kind_(Kind::vector) {  // NOLINT: one per joint
+  JointValues(const Eigen::MatrixBase<Derived>& values)  // NOLINT: one per joint; an empty vector means empty
+      : kind_(values.size() == 0 ? Kind::none : Kind::vector) {
+    if (values.size() == 0) return;
     if (NV != Eigen::Dynamic && values.size() > NV)
       given_size_ = values.size();  // too many for the storage: reported by resolve(), which knows the name
     else

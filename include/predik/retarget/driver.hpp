@@ -318,9 +318,9 @@ void run_method(const KinematicTree<double>& model, const ResampledMotion& targe
       const auto& prm = ik.parameterization();
       const auto alpha = ik.alpha();
       for (int j = 0; j < P; ++j) {
-        pred_q.col(j) = ik.offsets(0).col(j);
-        pred_dq.col(j) = ik.offsets(1).col(j);
-        pred_ddq.col(j) = ik.offsets(2).col(j);
+        pred_q.col(j) = ik.offsets(Derivative::position).col(j);
+        pred_dq.col(j) = ik.offsets(Derivative::velocity).col(j);
+        pred_ddq.col(j) = ik.offsets(Derivative::acceleration).col(j);
         for (int b = 0; b < B; ++b) {
           pred_q.col(j) += prm.position.C(j, b) * alpha.segment(b * n, n);
           pred_dq.col(j) += prm.velocity.C(j, b) * alpha.segment(b * n, n);
