@@ -7,6 +7,7 @@ test_args = ['-DPREDIK_SOURCE_DIR="' + meson.project_source_root() + '"']
 # One fragment per layer; each defines its own test executables.
 test('umbrella', executable('test_umbrella', 'test_umbrella.cpp', link_with: test_main, dependencies: test_deps, cpp_args: test_args))
 
+subdir('spatial')
 subdir('kinematics')
 subdir('urdf')
 subdir('qp')

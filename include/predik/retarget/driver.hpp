@@ -175,9 +175,9 @@ struct ResampledReference {
   }
 };
 
+/// The angle of the rotation between a and b, in [0, pi].
 inline double rotation_angle(const Eigen::Matrix3d& a, const Eigen::Matrix3d& b) {
-  const double c = std::clamp(((a * b.transpose()).trace() - 1.0) / 2.0, -1.0, 1.0);
-  return std::acos(c);
+  return predik::rotation_angle(Eigen::Matrix3d(a * b.transpose()));
 }
 
 template <class Param>

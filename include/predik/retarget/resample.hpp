@@ -24,6 +24,7 @@
 #include <Eigen/Geometry>
 
 #include "predik/retarget/target_csv.hpp"
+#include "predik/spatial/so3.hpp"
 
 namespace predik {
 
@@ -48,20 +49,9 @@ struct ResampledMotion {
 
 namespace detail {
 
-/// Rotation vector of a unit quaternion (angle in [0, pi] after choosing w >= 0).
-inline Eigen::Vector3d quaternion_log(Eigen::Quaterniond q) {
-  if (q.w() < 0) q.coeffs() = -q.coeffs();
-  const Eigen::Vector3d u = q.vec();
-  const double n = u.norm();
-  if (n < 1e-12) return 2.0 * u / q.w();  // first order; q.w() ~ 1 here
-  return (2.0 * std::atan2(n, q.w()) / n) * u;
-}
-
-inline Eigen::Quaterniond quaternion_exp(const Eigen::Vector3d& phi) {
-  const double angle = phi.norm();
-  if (angle < 1e-12) return Eigen::Quaterniond(1.0, 0.5 * phi.x(), 0.5 * phi.y(), 0.5 * phi.z()).normalized();
-  return Eigen::Quaterniond(Eigen::AngleAxisd(angle, phi / angle));
-}
+// The quaternion maps of the SO(3) toolbox (spatial/so3.hpp), also under detail:: for older callers.
+using predik::quaternion_exp;
+using predik::quaternion_log;
 
 /// Interpolates frame f on segment i (t_i <= t <= t_{i+1}).
 inline TargetSample interpolate_segment(const TargetMotion& m, std::size_t i, std::size_t f, double t) {
