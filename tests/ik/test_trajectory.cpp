@@ -177,3 +177,14 @@ TEST_CASE("SampledReference interpolates position and velocity linearly, orienta
   CHECK_THROWS_AS(SampledReference<double>({0.0, 0.0}, {a, b}, {va, vb}), std::invalid_argument);
   CHECK_THROWS_AS(SampledReference<double>({0.0, 1.0}, {a}, {va, vb}), std::invalid_argument);
 }
+
+TEST_CASE("LinearMap::map(Derivative) names the position, velocity and acceleration maps") {
+  const NewmarkBeta<> map(0.01, 0.3, 0.6);
+  CHECK(&map.map(Derivative::position) == &map.position);
+  CHECK(&map.map(Derivative::velocity) == &map.velocity);
+  CHECK(&map.map(Derivative::acceleration) == &map.acceleration);
+  CHECK(map.map(Derivative::velocity).E(0, 1) == map.velocity.E(0, 1));
+  CHECK_THROWS_WITH_AS(map.map(Derivative::jerk), "LinearMap: no jerk map", std::invalid_argument);
+  CHECK(static_cast<int>(Derivative::acceleration) == 2);
+  CHECK(std::string(derivative_name(Derivative::jerk)) == "jerk");
+}

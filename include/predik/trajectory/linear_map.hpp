@@ -9,7 +9,7 @@
 ///
 ///   x_j = sum_i C(j, i) alpha_i + E(j, 0) q_0 + E(j, 1) qdot_0 + E(j, 2) qddot_0
 ///
-/// for x in {q, qdot, qddot}, with scalar matrices C (P x B) and E (P x 3). In
+/// for x in {q, qdot, qddot}, with scalar matrices C (P x B) and E (P x 3) (`map(Derivative)`). In
 /// the notation of Eq. 6, D_x = C (x) I_nv and d_x = (E (x) I_nv) [q_0; qdot_0;
 /// qddot_0]: the boundary conditions of Eq. 11 are eliminated exactly, and the
 /// maps do not depend on the number of joints. Instant 0 is always t_0 + dt, so
@@ -21,6 +21,8 @@
 #include <Eigen/Core>
 #include <array>
 #include <concepts>
+#include <stdexcept>
+#include <string>
 
 namespace predik {
 
@@ -31,6 +33,25 @@ struct InstantTimes {
   Scalar jacobian{0};   ///< J_hat(jacobian) of Eq. 7
   Scalar error{0};      ///< e_hat(error) = exp(-K error) e(t_0) (Eq. 9, corrected)
 };
+
+/// A derivative order of the joint trajectory: q, qdot, qddot, and the jerk
+/// (third derivative), which the parameterizations do not map yet.
+enum class Derivative : int { position = 0, velocity = 1, acceleration = 2, jerk = 3 };
+
+/// The name of a derivative order ("position", ...), for messages.
+constexpr const char* derivative_name(Derivative d) {
+  switch (d) {
+    case Derivative::position:
+      return "position";
+    case Derivative::velocity:
+      return "velocity";
+    case Derivative::acceleration:
+      return "acceleration";
+    case Derivative::jerk:
+      return "jerk";
+  }
+  return "?";
+}
 
 /// One derivative order of Eq. 6: x_j = C.row(j) (x) I alpha + E.row(j) (x) I [q0; dq0; ddq0].
 template <class Scalar, int P, int B>
@@ -52,6 +73,22 @@ struct LinearMap {
   DerivativeMap<Scalar, P_, B_> acceleration;  ///< qddot_j
   std::array<InstantTimes<Scalar>, P_> times{};
   Scalar dt{0};  ///< control period: instant 0 is t_0 + dt
+
+  /// The map of one derivative order. Throws std::invalid_argument for an
+  /// order the parameterization does not map (the jerk).
+  const DerivativeMap<Scalar, P_, B_>& map(Derivative d) const {
+    switch (d) {
+      case Derivative::position:
+        return position;
+      case Derivative::velocity:
+        return velocity;
+      case Derivative::acceleration:
+        return acceleration;
+      case Derivative::jerk:
+        break;
+    }
+    throw std::invalid_argument(std::string("LinearMap: no ") + derivative_name(d) + " map");
+  }
 
   /// x_j for one order, with alpha as an nv x B matrix (column i = alpha_i).
   template <class Alpha, class V0, class V1, class V2, class Out>
