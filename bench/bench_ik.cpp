@@ -7,7 +7,7 @@
 
 #include <cmath>
 
-#include "planar4_experiment.hpp"
+#include "predik/experiments/planar4.hpp"
 #include "predik/ik/ik.hpp"
 #include "predik/multibody/serial_chain.hpp"
 #include "predik/qp/active_set.hpp"

@@ -24,6 +24,5 @@ endif
 
 # ---- ik: one PredictiveIK step per method (planar arm), 800-step planar run, Panda 6-D pose (bench/bench_ik.cpp)
 executable('bench_ik', 'bench_ik.cpp',
-  include_directories: include_directories('../src'),
   dependencies: [predik_urdf_dep, benchmark_dep],
   cpp_args: bench_args)

@@ -1,4 +1,4 @@
-// `predik planar4`: the planar experiment of Sec. IV-A/B (see planar4_experiment.hpp),
+// `predik planar4`: the planar experiment of Sec. IV-A/B (see predik/experiments/planar4.hpp),
 // CSV per method, gnuplot figures in the layout of Figs. 5-8, metrics.md, and a
 // parameter study / ablation / future-Jacobian accuracy (--study DIR).
 #include <cstdio>
@@ -12,7 +12,7 @@
 #include <fmt/format.h>
 
 #include "commands.hpp"
-#include "planar4_experiment.hpp"
+#include "predik/experiments/planar4.hpp"
 
 namespace predik::cli {
 namespace {

@@ -14,7 +14,6 @@ if nlopt_dep.found()
   predik_lib_deps += predik_nlopt_dep
 endif
 predik_lib = static_library('predik', predik_lib_src,
-  include_directories: include_directories('..'),
   cpp_args: ['-DPREDIK_SEPARATE_COMPILATION=1'],
   dependencies: predik_lib_deps,
   install: true)

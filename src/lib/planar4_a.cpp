@@ -1,6 +1,6 @@
 // libpredik (for the tool, tests and benchmarks): the planar experiment's IK, the
 // standard and explicit methods (planar4_b.cpp: Newmark and B-splines).
-#include "planar4_experiment.hpp"
+#include "predik/experiments/planar4.hpp"
 
 namespace predik {
 template class PredictiveIK<planar4::Chain, Euler<double>, planar4::Solver>;

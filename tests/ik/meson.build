@@ -6,11 +6,9 @@ test('ik_trajectory',
   executable('test_ik_trajectory', 'test_trajectory.cpp',
     link_with: test_main, dependencies: test_deps, cpp_args: test_args),
   suite: 'ik')
-ik_src_inc = include_directories('../../src')
 # links the compiled part (predik/config.hpp), which holds the planar experiment's IK
 test('ik_planar4',
   executable('test_ik_planar4', 'test_planar4.cpp',
-    include_directories: ik_src_inc,
     link_with: test_main, dependencies: [test_deps, predik_lib_dep], cpp_args: test_args),
   suite: 'ik', timeout: 300)
 ik_json_dep = dependency('nlohmann_json')
@@ -37,7 +35,6 @@ test('ik_elimination',
 test('ik_noalloc',
   executable('test_ik_noalloc', 'test_ik_noalloc.cpp',
     override_options: ik_fast_build,
-    include_directories: ik_src_inc,
     link_with: test_main, dependencies: test_deps, cpp_args: test_args),
   suite: 'ik', timeout: 300)
 

@@ -4,7 +4,7 @@
 #include <doctest/doctest.h>
 
 #include "ik_test_chain.hpp"
-#include "planar4_experiment.hpp"
+#include "predik/experiments/planar4.hpp"
 #include "predik/ik/ik.hpp"
 #include "predik/trajectory/trajectory.hpp"
 

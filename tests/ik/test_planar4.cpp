@@ -1,11 +1,11 @@
-// The planar experiment of Sec. IV-A/B (src/planar4_experiment.hpp): every
+// The planar experiment of Sec. IV-A/B (include/predik/experiments/planar4.hpp): every
 // method keeps |qdot| <= 0.5, the predictive methods' velocity total variation
 // is lower than the standard's, the standard's velocities chatter when the
 // limits bind, errors stay finite, Newmark and B-splines track after 2 s;
 // and r0 = p(q0) of the paper.
 #include <doctest/doctest.h>
 
-#include "planar4_experiment.hpp"
+#include "predik/experiments/planar4.hpp"
 
 using namespace predik;
 using namespace predik::planar4;

@@ -1,9 +1,12 @@
 #pragma once
-// The planar experiment of Sec. IV-A/B (set-up in docs/planar4.md): a
-// 4-DoF planar arm (revolute z joints, 1 m links) tracking the x-y position of
-// the tip of link 4 along a quadratic Bezier curve, with |qdot_i| <= 0.5 rad/s,
-// solved by the standard IK (Euler), the explicit baseline [10], Newmark-beta
-// and cubic B-splines. Used by `predik planar4`, the tests and the benchmarks.
+/// \file
+/// The planar experiment of Sec. IV-A/B (set-up in docs/planar4.md): a
+/// 4-DoF planar arm (revolute z joints, 1 m links) tracking the x-y position of
+/// the tip of link 4 along a quadratic Bezier curve, with |qdot_i| <= 0.5 rad/s,
+/// solved by the standard IK (Euler), the explicit baseline [10], Newmark-beta
+/// and cubic B-splines. Used by `predik planar4`, the tests and the benchmarks;
+/// its four IKs are compiled in libpredik (src/lib/planar4_a.cpp, planar4_b.cpp).
+/// Not part of predik/predik.hpp.
 
 #include <Eigen/Core>
 #include <algorithm>
