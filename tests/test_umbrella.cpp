@@ -38,3 +38,30 @@ TEST_CASE("predik.hpp: planar 3R tip position and Jacobian against the closed fo
     CHECK((J[0].row(2) - Eigen::RowVector3d::Ones()).norm() < 1e-12);
   }
 }
+
+TEST_CASE("predik.hpp gives the QP and I/O layers: a box QP and a one-joint BVH") {
+  // minimize 1/2 |x - (2, -3)|^2 s.t. -1 <= x <= 1: x = (1, -1)
+  predik::QpProblem<double> p;
+  p.H = Eigen::Matrix2d::Identity();
+  p.g = Eigen::Vector2d(-2.0, 3.0);
+  p.lb = Eigen::Vector2d::Constant(-1.0);
+  p.ub = Eigen::Vector2d::Constant(1.0);
+  p.A.resize(0, 2);
+  p.lA.resize(0);
+  p.uA.resize(0);
+  predik::ActiveSetSolver<double> solver;
+  predik::QpResult<double> r;
+  CHECK(solver.solve(p, r) == predik::QpStatus::optimal);
+  CHECK((r.x - Eigen::Vector2d(1.0, -1.0)).norm() < 1e-12);
+
+  const predik::BvhMotion m = predik::parse_bvh(
+      "HIERARCHY\nROOT hips\n{\n  OFFSET 0 0 0\n  CHANNELS 3 Zrotation Xrotation Yrotation\n"
+      "  End Site\n  {\n    OFFSET 0 1 0\n  }\n}\nMOTION\nFrames: 1\nFrame Time: 0.5\n90 0 0\n",
+      "umbrella.bvh");
+  CHECK(m.frame_count() == 1);
+  CHECK(m.frame_time == 0.5);
+  const auto poses = predik::bvh_forward_kinematics(m, 0);
+  REQUIRE(poses.size() == 2);
+  // Rz(90 deg) takes the end site's (0, 1, 0) offset to (-1, 0, 0)
+  CHECK((poses[1].p - Eigen::Vector3d(-1.0, 0.0, 0.0)).norm() < 1e-12);
+}
