@@ -15,8 +15,8 @@
 /// maps do not depend on the number of joints. The jerk map is the third
 /// derivative where the parameterization has one (B-splines: the left limit at
 /// a knot, where a cubic's third derivative jumps); for the one-step maps it is
-/// the difference of successive accelerations over dt, (qddot_1 - qddot_0) / dt. Instant 0 is always t_0 + dt, so
-/// the state of the next control step is the sample at instant 0.
+/// the difference of successive accelerations over dt, (qddot_1 - qddot_0) / dt. `map(Derivative)` gives
+/// one order. Instant 0 is always t_0 + dt, so the state of the next control step is the sample at instant 0.
 ///
 /// Each instant also says at which time (relative to now) the IK evaluates the
 /// reference velocity, the future Jacobian (Eq. 7) and the predicted error (Eq. 9).
@@ -24,6 +24,8 @@
 #include <Eigen/Core>
 #include <array>
 #include <concepts>
+#include <stdexcept>
+#include <string>
 
 namespace predik {
 
@@ -38,6 +40,20 @@ struct InstantTimes {
 /// The derivative orders a map provides (the `kind` of a weight, a limit or a sample).
 enum class Derivative : int { position = 0, velocity = 1, acceleration = 2, jerk = 3 };
 inline constexpr int kNumDerivatives = 4;
+/// The name of a derivative order ("position", ...), for messages.
+constexpr const char* derivative_name(Derivative d) {
+  switch (d) {
+    case Derivative::position:
+      return "position";
+    case Derivative::velocity:
+      return "velocity";
+    case Derivative::acceleration:
+      return "acceleration";
+    case Derivative::jerk:
+      return "jerk";
+  }
+  return "?";
+}
 
 /// One derivative order of Eq. 6: x_j = C.row(j) (x) I alpha + E.row(j) (x) I [q0; dq0; ddq0].
 template <class Scalar, int P, int B>
@@ -61,6 +77,7 @@ struct LinearMap {
   std::array<InstantTimes<Scalar>, P_> times{};
   Scalar dt{0};  ///< control period: instant 0 is t_0 + dt
 
+  /// The map of one derivative order.
   const DerivativeMap<Scalar, P_, B_>& map(Derivative d) const {
     switch (d) {
       case Derivative::position:
