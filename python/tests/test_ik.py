@@ -27,7 +27,7 @@ def planar_robot():
 
 
 class Bezier:
-    """The reference of the planar experiment, in the operation order of src/planar4_experiment.hpp."""
+    """The reference of the planar experiment, in the operation order of include/predik/experiments/planar4.hpp."""
 
     T = 4.0
 
