@@ -1,10 +1,13 @@
 // QP benchmarks: ActiveSetSolver against its previous (Q R) form and NLopt SLSQP on
 // drifting sequences of IK-shaped QPs (joints + slacks, joint box, J qd - s = b, diagonal H;
-// warm and cold, n = 7 box-only to 120) and on the Maros-Meszaros problems of tests/data/qp.
+// warm and cold, n = 7 box-only to 120), on QP sequences dumped from real IK runs
+// (tests/data/qp_sequences) and on the Maros-Meszaros problems of tests/data/qp.
 #include <benchmark/benchmark.h>
 
 #include <algorithm>
 #include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
 #include <random>
 #include <stdexcept>
 #include <string>
@@ -51,6 +54,7 @@ std::vector<predik::QpProblem<double, N, M>> ik_sequence(int nj, int ns, unsigne
       p.H.setZero();
       p.H.diagonal().head(nj).setConstant(1e-2);
       p.H.diagonal().tail(ns).setConstant(1.0);
+      p.hessian_diagonal = true;  // the IK's slack form: H is diagonal (read by ActiveSetSolver only)
       p.g.setZero();
       p.A.leftCols(nj) = J;
       p.A.rightCols(ns) = -Eigen::MatrixXd::Identity(ns, ns);
@@ -141,6 +145,64 @@ BENCHMARK(BM_Ik_Slsqp_Warm)->DenseRange(0, 3)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_Ik_Slsqp_Cold)->DenseRange(0, 3)->Unit(benchmark::kMicrosecond);
 #endif
 
+// --- QP sequences dumped from real IK runs (tests/data/qp_sequences, bench/dump_ik_qps.cpp) ---
+std::vector<predik::QpProblem<double>> read_sequence(const std::string& path) {
+  std::ifstream in(path);
+  const nlohmann::json j = nlohmann::json::parse(in);
+  std::vector<predik::QpProblem<double>> seq;
+  for (std::size_t k = 0; k < j.size(); ++k)
+    seq.push_back(predik::parse_qp_json(j[k], path + " [" + std::to_string(k) + "]").problem);
+  return seq;
+}
+
+/// Solves the sequence in order, one problem per benchmark iteration (warm: along the sequence).
+template <class Solver>
+void run_dumped(benchmark::State& state, const std::vector<predik::QpProblem<double>>& seq, bool warm) {
+  Solver solver;
+  Eigen::Index n = 0, m = 0;
+  for (const auto& p : seq) {
+    n = std::max(n, p.num_variables());
+    m = std::max(m, p.num_rows());
+  }
+  solver.reserve(n, m);
+  solver.settings().warm_start = warm;
+  predik::QpResult<double> result;
+  std::size_t t = 0;
+  long iterations = 0, failures = 0;
+  for (auto _ : state) {
+    const auto st = solver.solve(seq[t], result);
+    benchmark::DoNotOptimize(result.x.data());
+    iterations += result.iterations;
+    failures += st != predik::QpStatus::optimal;
+    t = (t + 1) % seq.size();
+  }
+  state.counters["iters"] = benchmark::Counter(double(iterations), benchmark::Counter::kAvgIterations);
+  state.counters["fail"] = benchmark::Counter(double(failures), benchmark::Counter::kAvgIterations);
+  state.SetLabel("n=" + std::to_string(n) + " m=" + std::to_string(m));
+}
+
+void register_sequences() {
+  const std::string dir = std::string(PREDIK_SOURCE_DIR) + "/tests/data/qp_sequences";
+  if (!std::filesystem::is_directory(dir)) throw std::runtime_error("bench_qp: no directory " + dir);
+  std::vector<std::string> files;
+  for (const auto& e : std::filesystem::directory_iterator(dir))
+    if (e.path().extension() == ".json") files.push_back(e.path().string());
+  std::sort(files.begin(), files.end());
+  for (const auto& file : files) {
+    const auto seq = read_sequence(file);
+    const std::string name = std::filesystem::path(file).stem().string();
+    for (const bool warm : {false, true}) {
+      const std::string mode = warm ? "_Warm/" : "_Cold/";
+      benchmark::RegisterBenchmark(("BM_Seq_ActiveSet" + mode + name).c_str(), [seq, warm](benchmark::State& s) {
+        run_dumped<predik::ActiveSetSolver<double>>(s, seq, warm);
+      })->Unit(benchmark::kMicrosecond);
+      benchmark::RegisterBenchmark(("BM_Seq_Previous" + mode + name).c_str(), [seq, warm](benchmark::State& s) {
+        run_dumped<predik::PreviousActiveSetSolver<double>>(s, seq, warm);
+      })->Unit(benchmark::kMicrosecond);
+    }
+  }
+}
+
 // --- Maros-Meszaros ---------------------------------------------------------------
 template <class Solver>
 void run_file(benchmark::State& state, const predik::QpJsonFile& f) {
@@ -184,6 +246,7 @@ void register_maros_meszaros() {
 
 int main(int argc, char** argv) {
   register_maros_meszaros();
+  register_sequences();
   benchmark::Initialize(&argc, argv);
   if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
   benchmark::RunSpecifiedBenchmarks();

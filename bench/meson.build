@@ -27,3 +27,11 @@ executable('bench_ik', 'bench_ik.cpp',
   include_directories: include_directories('../src'),
   dependencies: [predik_urdf_dep, benchmark_dep],
   cpp_args: bench_args)
+
+# ---- qp: dumps stretches of real IK QPs into tests/data/qp_sequences/ (bench/dump_ik_qps.cpp)
+if urdfdom_dep.found()
+  executable('dump_ik_qps', 'dump_ik_qps.cpp',
+    include_directories: include_directories('../src'),
+    dependencies: [predik_urdf_dep],
+    cpp_args: bench_args)
+endif

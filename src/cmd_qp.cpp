@@ -49,6 +49,9 @@ nlohmann::json run_solver(Solver& solver, const QpJsonFile& f, int max_iteration
   out["x"] = x;
   out["iterations"] = result.iterations;
   out["solve_time_us"] = std::chrono::duration<double, std::micro>(t1 - t0).count();
+  if constexpr (requires { solver.info().reason; }) {
+    if (st == QpStatus::numerical_issue && solver.info().reason[0] != '\0') out["reason"] = solver.info().reason;
+  }
   return out;
 }
 
@@ -87,7 +90,8 @@ void run_qp(const QpOptions& o) {
   if (out["status"] != "optimal")
     throw Error("qp: " + o.file + ": the " + o.solver + " solver stopped with status " +
                 out["status"].get<std::string>() + " after " + out["iterations"].dump() + " iterations (of at most " +
-                std::to_string(max_iterations) + ")");
+                std::to_string(max_iterations) + ")" +
+                (out.contains("reason") ? ": " + out["reason"].get<std::string>() : std::string()));
 }
 
 }  // namespace

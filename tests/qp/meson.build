@@ -27,6 +27,9 @@ if get_option('cli')
   foreach name : mm_names
     test('qp_cli_' + name, qp_cli_check, args: [predik_exe, mm_dir / name + '.json', 'active-set'], suite: 'qp')
   endforeach
+  # P = diag(1e19, 1e-19): solved after equilibration, to the known optimum -1
+  test('qp_cli_badly_scaled', qp_cli_check,
+    args: [predik_exe, meson.current_source_dir() / 'data' / 'badly_scaled.json', 'active-set'], suite: 'qp')
   if nlopt_dep.found()
     test('qp_cli_slsqp_HS21', qp_cli_check, args: [predik_exe, mm_dir / 'HS21.json', 'slsqp'], suite: 'qp')
   endif
@@ -69,3 +72,8 @@ if get_option('cli')
   test('qp_cli_not_optimal', predik_exe, args: ['qp', mm_dir / 'HS118.json', '--max-iterations', '3'],
     should_fail: true, suite: 'qp')
 endif
+
+# QP sequences dumped from real IK runs (tests/data/qp_sequences/, bench/dump_ik_qps.cpp)
+test_qp_sequences = executable('test_qp_sequences', 'test_qp_sequences.cpp',
+  link_with: test_main, dependencies: test_deps + [predik_lib_dep, qp_json_dep], cpp_args: test_args)
+test('qp_sequences', test_qp_sequences, suite: 'qp', timeout: 300)

@@ -145,3 +145,56 @@ TEST_CASE("IK-shaped families at n = 30, 60, 120, 240: cold and warm, KKT <= 1e-
   // the Gram method itself solves nearly all feasible problems (the Q R form is the fallback)
   CHECK(qr_decided * 10 <= solves);
 }
+
+TEST_CASE("IK-shaped families with H declared diagonal, locked joints and two-sided hard rows: KKT <= 1e-9") {
+  std::mt19937_64 rng(2029);
+  std::normal_distribution<double> gauss(0.0, 1.0);
+  std::uniform_real_distribution<double> unif(-0.25, 0.25);
+  int solves = 0, verified = 0, locked_total = 0;
+  for (const Shape sh : shapes) {
+    const int nj = sh.nj, ns = sh.ns;
+    Eigen::MatrixXd J0(ns, nj);
+    for (int i = 0; i < ns; ++i)
+      for (int c = 0; c < nj; ++c) J0(i, c) = gauss(rng);
+    Eigen::VectorXd b0(ns);
+    for (int i = 0; i < ns; ++i) b0(i) = 4.0 * std::sqrt(double(nj)) * gauss(rng);
+    const Eigen::MatrixXd Jh = hard_rows(rng, nj);
+    Eigen::VectorXd q(nj);
+    for (int c = 0; c < nj; ++c) q(c) = unif(rng);
+    ActiveSetSolver<double> plain, declared, warm;
+    warm.settings().warm_start = true;
+    QpResult<double> rp, rd, rw;
+    for (int t = 0; t < 12; ++t) {
+      auto p = make(Family::degenerate_equalities, sh, 0.05 * t, J0, Jh, b0, q);
+      // every 7th joint locked at q (a joint outside the IK's set), hard rows two-sided
+      for (int c = 0; c < nj; c += 7) p.lb(c) = p.ub(c) = q(c);
+      for (Eigen::Index j = ns; j < p.num_rows(); ++j) {
+        p.lA(j) -= 0.05;
+        p.uA(j) += 0.05;
+      }
+      CAPTURE(nj + ns);
+      CAPTURE(t);
+      const QpStatus sp = plain.solve(p, rp);
+      p.hessian_diagonal = true;
+      const QpStatus sd = declared.solve(p, rd);
+      const QpStatus sw = warm.solve(p, rw);
+      ++solves;
+      REQUIRE(sp == QpStatus::optimal);
+      REQUIRE(sd == QpStatus::optimal);
+      REQUIRE(sw == QpStatus::optimal);
+      verified += warm.info().guess_verified;
+      CHECK(predik::test::kkt_residuals(p, rp).max() <= 1e-9);
+      CHECK(predik::test::kkt_residuals(p, rd).max() <= 1e-9);
+      CHECK(predik::test::kkt_residuals(p, rw).max() <= 1e-9);
+      CHECK((rp.x - rd.x).lpNorm<Eigen::Infinity>() <= 1e-7 * (1 + rp.x.lpNorm<Eigen::Infinity>()));
+      CHECK((rp.x - rw.x).lpNorm<Eigen::Infinity>() <= 1e-7 * (1 + rp.x.lpNorm<Eigen::Infinity>()));
+      for (int c = 0; c < nj; c += 7) {
+        CHECK(std::abs(rd.x(c) - q(c)) <= 1e-9);  // the feasibility tolerance (x = x0 + H^{-1} N_W u)
+        locked_total += rd.active_bounds(c) == predik::ActiveSide::equality;
+      }
+    }
+  }
+  MESSAGE(solves << " solves, " << verified << " accepted by the warm guess, " << locked_total << " locked joints");
+  CHECK(locked_total > 0);
+  CHECK(verified > 0);
+}

@@ -203,3 +203,23 @@ TEST_CASE("QP JSON: malformed files give errors naming the file and the key") {
   CHECK(std::isinf(f.problem.lb(0)));
   CHECK(std::isinf(f.problem.lA(0)));
 }
+
+TEST_CASE("a badly scaled QP (P = diag(1e19, 1e-19)) is equilibrated and solved to its known optimum") {
+  const auto f = predik::read_qp_json(std::string(PREDIK_SOURCE_DIR) + "/tests/qp/data/badly_scaled.json");
+  for (const bool warm : {false, true}) {
+    predik::ActiveSetSolver<double> s;
+    s.settings().warm_start = warm;
+    predik::QpResult<double> r;
+    if (warm) {
+      r.resize(2, 1);
+      r.active_rows(0) = predik::ActiveSide::lower;  // the optimal working set: the guess path
+    }
+    REQUIRE(s.solve(f.problem, r) == QpStatus::optimal);
+    CHECK(s.info().equilibrated);
+    CHECK(objective_matches(r.objective, -1.0, 1e-9));
+    // the optimum: y = 1 + 1e-19 x_1 (row multiplier, lower side), x_0 = (y - 1) / 1e19 ~ -1e-38, x_1 = -1 - x_0
+    CHECK(std::abs(r.x(1) + 1.0) <= 1e-12);
+    CHECK(std::abs(r.x(0) + 1e-38) <= 1e-45);
+    CHECK(predik::test::kkt_residuals(f.problem, r).max() <= 1e-9);
+  }
+}

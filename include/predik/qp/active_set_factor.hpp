@@ -2,7 +2,8 @@
 /// \file
 /// The Hessian factor of ActiveSetSolver: H (+ rho I) = L L^T, computed once per H and
 /// reused while H is bitwise unchanged. A diagonal H is detected (every off-diagonal entry
-/// exactly zero) and factored in O(n); its triangular solves are then O(n) too.
+/// exactly zero) or declared by the problem (QpProblem::hessian_diagonal: only the diagonal is
+/// read, and compared for reuse) and factored in O(n); its triangular solves are then O(n) too.
 /// Positive semi-definite H: when a pivot is <= min_pivot max(1, max H_ii), the factor is of
 /// H + rho I with rho = proximal_rho max(1, max H_ii) (the proximal path); if that fails
 /// too, H is indefinite.
@@ -29,6 +30,7 @@ struct HessianFactor {
   MatNN Hc;                 ///< the H of the factor (for the bitwise reuse test)
   VecN dinv;                ///< 1 / L_ii when `diag`
   bool diag = false;        ///< H diagonal
+  bool declared = false;    ///< the factor is of an H declared diagonal (only its diagonal read)
   bool valid = false;       ///< a factor is stored
   int refinements = 0;      ///< iterative-refinement steps of the Q R method (ill-conditioned H)
   Eigen::Index n = -1;      ///< size of the stored factor
@@ -42,10 +44,16 @@ struct HessianFactor {
     valid = false;
   }
 
-  /// H bitwise equal to the H of the stored factor (which never holds NaN).
-  bool same(const MatNN& H) const {
+  /// H bitwise equal to the H of the stored factor (which never holds NaN); for an H
+  /// declared diagonal, its diagonal equal to the stored one (O(n)).
+  bool same(const MatNN& H, bool declared_diagonal) const {
     const Eigen::Index nh = H.rows();
-    if (!valid || n != nh) return false;
+    if (!valid || n != nh || declared != declared_diagonal) return false;
+    if (declared_diagonal) {
+      for (Eigen::Index i = 0; i < nh; ++i)
+        if (!(Hc(i, i) == H(i, i))) return false;
+      return true;
+    }
     if constexpr (std::is_floating_point_v<Scalar>) {
       if (Hc.rows() == nh) return std::memcmp(Hc.data(), H.data(), sizeof(Scalar) * std::size_t(nh * nh)) == 0;
     }
@@ -53,16 +61,18 @@ struct HessianFactor {
   }
 
   /// Factors H (a checked, symmetric H); false when H is not positive semi-definite.
-  bool factor(const MatNN& H) {
+  /// `declared_diagonal`: only the diagonal of H is read.
+  bool factor(const MatNN& H, bool declared_diagonal = false) {
     namespace tn = active_set_tuning;
     const Eigen::Index nh = H.rows();
     valid = false;
     n = nh;
+    declared = declared_diagonal;
     Scalar hmax(0);
     for (Eigen::Index i = 0; i < nh; ++i) hmax = std::max(hmax, Scalar(std::abs(H(i, i))));
     const Scalar scale = std::max(Scalar(1), hmax);
     diag = true;
-    for (Eigen::Index j = 0; j < nh && diag; ++j)
+    for (Eigen::Index j = 0; j < nh && diag && !declared_diagonal; ++j)
       for (Eigen::Index i = 0; i < nh; ++i)
         if (i != j && H(i, j) != Scalar(0)) {
           diag = false;
@@ -73,7 +83,10 @@ struct HessianFactor {
       rho = Scalar(tn::proximal_rho) * scale;
       if (!cholesky(H, rho, Scalar(0.5) * rho)) return false;
     }
-    Hc.topLeftCorner(nh, nh) = H;
+    if (declared_diagonal)
+      for (Eigen::Index i = 0; i < nh; ++i) Hc(i, i) = H(i, i);
+    else
+      Hc.topLeftCorner(nh, nh) = H;
     valid = true;
     ++stamp;
     if (diag)

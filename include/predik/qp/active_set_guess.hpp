@@ -28,7 +28,10 @@ class WarmGuess {
   using MatNN = Eigen::Matrix<Scalar, N, N>;
   using MatL = Eigen::Matrix<Scalar, N, N, (N == 1) ? Eigen::ColMajor : Eigen::RowMajor>;
 
-  void reserve(Eigen::Index nn) {
+  void reserve(Eigen::Index nn, Eigen::Index mm) {
+    ax_.resize(mm);
+    yrow_.resize(mm);
+    dm_.resize(nn);
     x_.resize(nn);
     d_.resize(nn);
     v_.resize(nn);
@@ -62,7 +65,8 @@ class WarmGuess {
   /// small; H is positive definite here (rho == 0), so KKT means optimal. Then
   /// res is written (0 iterations) and true returned; otherwise false and nothing
   /// of res is changed (the dual method then starts from the same working set).
-  /// O(n m + |W|^2 n) for diagonal H, plus O(|F|^3) for the Cholesky of H_FF otherwise.
+  /// O(n m + |W|^2 n) for diagonal H (on full-length, masked vectors: vectorized, no gather),
+  /// plus O(|F|^3) for the Cholesky of H_FF otherwise.
   bool verify(const Problem& p, const HessianFactor<Scalar, N>& hf, const QpSettings& s, Result& res) {
     tol_ = Scalar(s.tolerance);
     n_ = p.num_variables();
@@ -71,8 +75,6 @@ class WarmGuess {
     using std::sqrt;
     const Eigen::Index n = n_, m = m_;
     const Scalar inf = std::numeric_limits<Scalar>::infinity();
-    // Plain loops over elements: at these sizes (n ~ 13) the set-up of small dynamic
-    // Eigen blocks costs more than the arithmetic.
     // --- W: fixed variables (fix_: 0 free, 1 lower, -1 upper, 2 equality) and rows ---
     Eigen::Index f = 0, nb = 0;
     for (Eigen::Index i = 0; i < n; ++i) {
@@ -115,90 +117,23 @@ class WarmGuess {
       bw_(kr) = st == -1 ? u : l;  // t_j
       ++kr;
     }
-    // --- right-hand sides: c on F (in d_), e = t - A_WB x_B on the rows of W (in bw_) ---
     if (hf.diag) {
-      for (Eigen::Index a = 0; a < f; ++a) d_(a) = -p.g(free_(a));
+      solve_diagonal(p, hf, kr);
+    } else if (!solve_dense(p, f, nb, kr)) {
+      return false;
+    }
+    if (!schur(kr)) return false;
+    if (hf.diag) {
+      // x_F = K^{-T} (v - V y) with K^{-1} = diag(dm): x_ is zero on F, dm zero on B
+      z_.head(n) = v_.head(n);
+      if (kr > 0) z_.head(n).noalias() -= V_.topLeftCorner(n, kr) * r_.head(kr);
+      x_.head(n) += z_.head(n).cwiseProduct(dm_.head(n));
     } else {
-      for (Eigen::Index a = 0; a < f; ++a) {
-        const Eigen::Index i = free_(a);
-        Scalar t = p.g(i);
-        for (Eigen::Index b = 0; b < nb; ++b) t += p.H(i, fixed_(b)) * x_(fixed_(b));
-        d_(a) = -t;
-      }
-    }
-    for (Eigen::Index r = 0; r < kr; ++r) {
-      const Eigen::Index j = wrow_(r);
-      Scalar t = bw_(r);
-      for (Eigen::Index b = 0; b < nb; ++b) t -= p.A(j, fixed_(b)) * x_(fixed_(b));
-      bw_(r) = t;
-    }
-    // --- K K^T = H_FF; v = K^{-1} c; V = K^{-1} A_WF^T (column r of V_ for row r of W) ---
-    if (hf.diag) {
-      for (Eigen::Index a = 0; a < f; ++a) {
-        const Scalar ki = hf.dinv(free_(a));  // 1 / L_ii
-        v_(a) = d_(a) * ki;
-      }
+      for (Eigen::Index a = 0; a < f; ++a) z_(a) = v_(a);
       for (Eigen::Index r = 0; r < kr; ++r) {
-        const Eigen::Index j = wrow_(r);
-        for (Eigen::Index a = 0; a < f; ++a) V_(a, r) = p.A(j, free_(a)) * hf.dinv(free_(a));
+        const Scalar yr = r_(r);
+        for (Eigen::Index a = 0; a < f; ++a) z_(a) -= V_(a, r) * yr;
       }
-    } else {
-      for (Eigen::Index b = 0; b < f; ++b) {
-        const Eigen::Index ib = free_(b);
-        Scalar s = p.H(ib, ib) - Kf_.row(b).head(b).squaredNorm();
-        if (!(s > Scalar(0))) return false;
-        const Scalar kbb = sqrt(s);
-        Kf_(b, b) = kbb;
-        for (Eigen::Index a = b + 1; a < f; ++a)
-          Kf_(a, b) = (p.H(free_(a), ib) - Kf_.row(a).head(b).dot(Kf_.row(b).head(b))) / kbb;
-      }
-      for (Eigen::Index a = 0; a < f; ++a) {
-        const Eigen::Index i = free_(a);
-        const Scalar kaa = Kf_(a, a);
-        v_(a) = (d_(a) - Kf_.row(a).head(a).dot(v_.head(a))) / kaa;
-        for (Eigen::Index r = 0; r < kr; ++r)
-          V_(a, r) = (p.A(wrow_(r), i) - Kf_.row(a).head(a).dot(V_.col(r).head(a))) / kaa;
-      }
-    }
-    // --- S = V^T V = C C^T (C in the lower triangle of S_); y = S^{-1}(V^T v - e) in r_ ---
-    for (Eigen::Index r = 0; r < kr; ++r) {
-      const Scalar* vr = &V_(0, r);
-      for (Eigen::Index q = r; q < kr; ++q) S_(q, r) = dot_n(&V_(0, q), vr, f);
-      r_(r) = dot_n(vr, v_.data(), f) - bw_(r);
-    }
-    for (Eigen::Index r = 0; r < kr; ++r) {
-      const Scalar srr = S_(r, r);
-      Scalar s = srr;
-      for (Eigen::Index q = 0; q < r; ++q) s -= S_(r, q) * S_(r, q);
-      // a (nearly) dependent row of W: left to the dual method
-      if (!(s > Scalar(tn::guess_pivot) * srr)) return false;
-      const Scalar crr = sqrt(s);
-      S_(r, r) = crr;
-      for (Eigen::Index q = r + 1; q < kr; ++q) {
-        Scalar t = S_(q, r);
-        for (Eigen::Index l = 0; l < r; ++l) t -= S_(q, l) * S_(r, l);
-        S_(q, r) = t / crr;
-      }
-    }
-    for (Eigen::Index r = 0; r < kr; ++r) {
-      Scalar t = r_(r);
-      for (Eigen::Index l = 0; l < r; ++l) t -= S_(r, l) * r_(l);
-      r_(r) = t / S_(r, r);
-    }
-    for (Eigen::Index r = kr - 1; r >= 0; --r) {
-      Scalar t = r_(r);
-      for (Eigen::Index l = r + 1; l < kr; ++l) t -= S_(l, r) * r_(l);
-      r_(r) = t / S_(r, r);
-    }
-    // --- x_F: K^T x_F = v - V y ---
-    for (Eigen::Index a = 0; a < f; ++a) z_(a) = v_(a);
-    for (Eigen::Index r = 0; r < kr; ++r) {
-      const Scalar yr = r_(r);
-      for (Eigen::Index a = 0; a < f; ++a) z_(a) -= V_(a, r) * yr;
-    }
-    if (hf.diag) {
-      for (Eigen::Index a = 0; a < f; ++a) x_(free_(a)) = z_(a) * hf.dinv(free_(a));
-    } else {
       for (Eigen::Index a = f - 1; a >= 0; --a) {
         Scalar t = z_(a);
         for (Eigen::Index b = a + 1; b < f; ++b) t -= Kf_(b, a) * z_(b);
@@ -208,19 +143,16 @@ class WarmGuess {
     }
     // --- verify: finite, primal feasibility of every bound and row, W held ---
     // (x * 0 is 0 for finite x, NaN otherwise)
-    Scalar nanchk(0);
-    for (Eigen::Index a = 0; a < f; ++a) nanchk += x_(free_(a)) * Scalar(0);
-    for (Eigen::Index r = 0; r < kr; ++r) nanchk += r_(r) * Scalar(0);
-    if (!(nanchk == Scalar(0))) return false;
+    if (!((x_.head(n).array() * Scalar(0)).sum() + (r_.head(kr).array() * Scalar(0)).sum() == Scalar(0))) return false;
     for (Eigen::Index a = 0; a < f; ++a) {
       const Eigen::Index i = free_(a);
       if (x_(i) - p.lb(i) < -feas_tol(p.lb(i)) || p.ub(i) - x_(i) < -feas_tol(p.ub(i))) return false;
     }
-    {
-      const Eigen::Index sa = Problem::MatrixMN::IsRowMajor ? 1 : p.A.outerStride();
+    if (m > 0) {
+      ax_.head(m).noalias() = p.A * x_.head(n);
       Eigen::Index r = 0;
       for (Eigen::Index j = 0; j < m; ++j) {
-        const Scalar ax = n > 0 ? dot_n(&p.A(j, 0), x_.data(), n, sa) : Scalar(0);
+        const Scalar ax = ax_(j);
         if (r < kr && wrow_(r) == j) {
           const Scalar t = act_side_(r) == -1 ? p.uA(j) : p.lA(j);
           if (abs(ax - t) > feas_tol(t)) return false;
@@ -232,24 +164,22 @@ class WarmGuess {
     }
     // --- stationarity: w = H x + g + A_W^T y (in w_; A_W^T y in e1_, H x in dx_);
     //     y_B = -w_B, the residual is w_F ---
-    for (Eigen::Index i = 0; i < n; ++i) e1_(i) = Scalar(0);
-    for (Eigen::Index r = 0; r < kr; ++r) {
-      const Eigen::Index j = wrow_(r);
-      const Scalar yr = r_(r);
-      for (Eigen::Index i = 0; i < n; ++i) e1_(i) += p.A(j, i) * yr;
+    if (m > 0) {
+      yrow_.head(m).setZero();
+      for (Eigen::Index r = 0; r < kr; ++r) yrow_(wrow_(r)) = r_(r);
+      e1_.head(n).noalias() = p.A.transpose() * yrow_.head(m);
+    } else {
+      e1_.head(n).setZero();
     }
     if (hf.diag) {
-      for (Eigen::Index i = 0; i < n; ++i) dx_(i) = p.H(i, i) * x_(i);
+      dx_.head(n) = p.H.diagonal().cwiseProduct(x_.head(n));
     } else {
       dx_.head(n).noalias() = p.H * x_.head(n);
     }
-    Scalar hx(0), gm(0), aty(0);
-    for (Eigen::Index i = 0; i < n; ++i) {
-      hx = std::max(hx, Scalar(abs(dx_(i))));
-      gm = std::max(gm, Scalar(abs(p.g(i))));
-      aty = std::max(aty, Scalar(abs(e1_(i))));
-      w_(i) = dx_(i) + p.g(i) + e1_(i);
-    }
+    w_.head(n) = dx_.head(n) + p.g + e1_.head(n);
+    const Scalar hx = n > 0 ? Scalar(dx_.head(n).cwiseAbs().maxCoeff()) : Scalar(0);
+    const Scalar gm = n > 0 ? Scalar(p.g.cwiseAbs().maxCoeff()) : Scalar(0);
+    const Scalar aty = n > 0 ? Scalar(e1_.head(n).cwiseAbs().maxCoeff()) : Scalar(0);
     const Scalar sc = Scalar(1) + std::max({hx, gm, aty});
     Scalar res_f(0);
     for (Eigen::Index a = 0; a < f; ++a) res_f = std::max(res_f, Scalar(abs(w_(free_(a)))));
@@ -306,6 +236,96 @@ class WarmGuess {
   }
 
  private:
+  /// Diagonal H on full-length vectors, masked by dm = 1 / L_ii on F and 0 on B (no gather):
+  /// v = K^{-1} c with c = -g on F (H_FB = 0), e = t_W - A_WB x_B (x_ is zero on F), and
+  /// V = K^{-1} A_WF^T (column r of V_ for row r of W, zero on B).
+  void solve_diagonal(const Problem& p, const HessianFactor<Scalar, N>& hf, Eigen::Index kr) {
+    const Eigen::Index n = n_;
+    for (Eigen::Index i = 0; i < n; ++i) dm_(i) = fix_(i) == 0 ? hf.dinv(i) : Scalar(0);
+    v_.head(n) = -p.g.cwiseProduct(dm_.head(n));
+    for (Eigen::Index r = 0; r < kr; ++r) {
+      const Eigen::Index j = wrow_(r);
+      bw_(r) -= p.A.row(j).dot(x_.head(n).transpose());
+      V_.col(r).head(n) = p.A.row(j).transpose().cwiseProduct(dm_.head(n));
+    }
+    for (Eigen::Index r = 0; r < kr; ++r) {
+      const auto vr = V_.col(r).head(n);
+      for (Eigen::Index q = r; q < kr; ++q) S_(q, r) = V_.col(q).head(n).dot(vr);
+      r_(r) = vr.dot(v_.head(n)) - bw_(r);
+    }
+  }
+
+  /// Dense H over the gathered free variables: c = -(g_F + H_FB x_B), e = t_W - A_WB x_B,
+  /// H_FF = K K^T (Cholesky), v = K^{-1} c, V = K^{-1} A_WF^T, S = V^T V. False when H_FF
+  /// has a non-positive pivot.
+  bool solve_dense(const Problem& p, Eigen::Index f, Eigen::Index nb, Eigen::Index kr) {
+    using std::sqrt;
+    for (Eigen::Index a = 0; a < f; ++a) {
+      const Eigen::Index i = free_(a);
+      Scalar t = p.g(i);
+      for (Eigen::Index b = 0; b < nb; ++b) t += p.H(i, fixed_(b)) * x_(fixed_(b));
+      d_(a) = -t;
+    }
+    for (Eigen::Index r = 0; r < kr; ++r) {
+      const Eigen::Index j = wrow_(r);
+      Scalar t = bw_(r);
+      for (Eigen::Index b = 0; b < nb; ++b) t -= p.A(j, fixed_(b)) * x_(fixed_(b));
+      bw_(r) = t;
+    }
+    for (Eigen::Index b = 0; b < f; ++b) {
+      const Eigen::Index ib = free_(b);
+      Scalar s = p.H(ib, ib) - Kf_.row(b).head(b).squaredNorm();
+      if (!(s > Scalar(0))) return false;
+      const Scalar kbb = sqrt(s);
+      Kf_(b, b) = kbb;
+      for (Eigen::Index a = b + 1; a < f; ++a)
+        Kf_(a, b) = (p.H(free_(a), ib) - Kf_.row(a).head(b).dot(Kf_.row(b).head(b))) / kbb;
+    }
+    for (Eigen::Index a = 0; a < f; ++a) {
+      const Eigen::Index i = free_(a);
+      const Scalar kaa = Kf_(a, a);
+      v_(a) = (d_(a) - Kf_.row(a).head(a).dot(v_.head(a))) / kaa;
+      for (Eigen::Index r = 0; r < kr; ++r)
+        V_(a, r) = (p.A(wrow_(r), i) - Kf_.row(a).head(a).dot(V_.col(r).head(a))) / kaa;
+    }
+    for (Eigen::Index r = 0; r < kr; ++r) {
+      const Scalar* vr = &V_(0, r);
+      for (Eigen::Index q = r; q < kr; ++q) S_(q, r) = dot_n(&V_(0, q), vr, f);
+      r_(r) = dot_n(vr, v_.data(), f) - bw_(r);
+    }
+    return true;
+  }
+
+  /// S = C C^T in place (C in the lower triangle of S_), then y = S^{-1} r_ in r_. False
+  /// when a pivot is <= guess_pivot of its diagonal entry (a dependent row of W). Column
+  /// oriented (right-looking updates, axpys on contiguous columns): no dependency chains.
+  bool schur(Eigen::Index kr) {
+    using std::sqrt;
+    for (Eigen::Index r = 0; r < kr; ++r) d_(r) = S_(r, r);
+    for (Eigen::Index r = 0; r < kr; ++r) {
+      const Scalar s = S_(r, r);
+      if (!(s > Scalar(tn::guess_pivot) * d_(r))) return false;
+      const Scalar crr = sqrt(s);
+      S_(r, r) = crr;
+      const Eigen::Index len = kr - r - 1;
+      if (len == 0) break;
+      S_.col(r).segment(r + 1, len) /= crr;
+      for (Eigen::Index c = r + 1; c < kr; ++c) S_.col(c).segment(c, kr - c) -= S_(c, r) * S_.col(r).segment(c, kr - c);
+    }
+    for (Eigen::Index r = 0; r < kr; ++r) {
+      const Scalar yr = r_(r) / S_(r, r);
+      r_(r) = yr;
+      const Eigen::Index len = kr - r - 1;
+      if (len > 0) r_.segment(r + 1, len) -= yr * S_.col(r).segment(r + 1, len);
+    }
+    for (Eigen::Index r = kr - 1; r >= 0; --r) {
+      const Eigen::Index len = kr - r - 1;
+      const Scalar t = len > 0 ? Scalar(S_.col(r).segment(r + 1, len).dot(r_.segment(r + 1, len))) : Scalar(0);
+      r_(r) = (r_(r) - t) / S_(r, r);
+    }
+    return true;
+  }
+
   Scalar feas_tol(Scalar b) const {
     const Scalar ab = std::abs(b);
     return tol_ * (Scalar(1) + (ab < Scalar(1e15) ? ab : Scalar(0)));
@@ -313,7 +333,8 @@ class WarmGuess {
 
   Scalar tol_ = Scalar(1e-9);
   Eigen::Index n_ = 0, m_ = 0;
-  VecN x_, d_, v_, r_, z_, bw_, e1_, dx_, w_;
+  VecN x_, d_, v_, r_, z_, bw_, e1_, dx_, w_, dm_;
+  Eigen::Matrix<Scalar, M, 1> ax_, yrow_;
   // state of each variable, free variables, rows of W, Cholesky factor of H_FF,
   // V = K^{-1} A_WF^T, Schur complement factor
   Eigen::Matrix<int, N, 1> act_side_, fix_, free_, fixed_, wrow_;

@@ -14,6 +14,9 @@ inline constexpr double proximal_rho = 1e-7;
 inline constexpr double symmetry = 1e-9;
 /// Iterative refinement in the Q R method when max L_ii > ill_conditioned * min L_ii.
 inline constexpr double ill_conditioned = 1e3;
+/// The positive diagonal entries of H span more than equilibrate_ratio: the problem is solved
+/// as D H D with D = diag(H)^{-1/2} (so that min_pivot does not mistake a tiny H_ii for zero).
+inline constexpr double equilibrate_ratio = 1e12;
 
 // --- Gram method (positive definite H) ----------------------------------------------------
 /// A constraint is dependent on the working set when the Schur complement of its Gram

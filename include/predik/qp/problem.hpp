@@ -31,6 +31,11 @@ struct QpProblem {
   MatrixMN A;  ///< m x n
   VectorM lA;  ///< m, may hold -infinity
   VectorM uA;  ///< m, may hold +infinity
+  /// The caller's promise that H is diagonal (its off-diagonal entries are zero). The
+  /// active-set solver then reads only the diagonal of H: its checks and the test for an
+  /// unchanged H cost O(n) instead of O(n^2). Off by default (H is then inspected and a
+  /// diagonal H is still detected, in O(n^2)).
+  bool hessian_diagonal = false;
 
   QpProblem() {
     if constexpr (N != Eigen::Dynamic && M != Eigen::Dynamic) resize(N, M);
@@ -47,6 +52,7 @@ struct QpProblem {
     A.setZero(m, n);
     lA.setConstant(m, -inf);
     uA.setConstant(m, inf);
+    hessian_diagonal = false;
   }
 
   Eigen::Index num_variables() const { return H.rows(); }
