@@ -333,6 +333,9 @@ class PredictiveIK {
     }
     problem_.H.setZero();
     problem_.H.topLeftCorner(na_, na_) = H0_;
+    // one block (Euler, ExplicitNextStep, Newmark) in the slack form: H = diag(weights, lambdas), and the
+    // solver may read its diagonal only
+    problem_.hessian_diagonal = (B == 1 && !eliminate_);
     for (int j = 0; j < P && ns_ > 0; ++j)
       for (Eigen::Index r = 0; r < m_; ++r) problem_.H(na_ + j * m_ + r, na_ + j * m_ + r) = lambda_rows_[r];
     problem_.A.setZero();
