@@ -11,3 +11,11 @@ if get_option('cli')
 endif
 test('python', py, args: ['-m', 'pytest', '-q', '-p', 'no:cacheprovider', meson.current_source_dir()],
   env: py_test_env, depends: py_test_deps, timeout: 120, suite: 'python')
+# the two Python examples run as tests too, so that they cannot rot
+test('python_example_planar4', py,
+  args: [meson.project_source_root() / 'python' / 'examples' / 'planar4.py', meson.current_build_dir() / 'planar4.png'],
+  env: py_test_env, depends: py_test_deps, timeout: 300, suite: 'python')
+test('python_example_panda_pose', py,
+  args: [meson.project_source_root() / 'python' / 'examples' / 'panda_pose.py',
+         meson.project_source_root() / 'data' / 'robots' / 'panda.urdf'],
+  env: py_test_env, depends: py_test_deps, timeout: 300, suite: 'python')
