@@ -168,11 +168,17 @@ Task<double> panda_task(const Model& model) {
 }
 
 /// The same step on the static path: a TaskSet with the callable's own type, fixed-size QP and solver.
-template <class Param>
+template <bool Eliminated = false, class Param>
 void panda_static_step(benchmark::State& state, Param param) {
   const auto& model = panda_chain();
-  PredictiveIK ik(model, param, tasks(PoseTask{.frame = "panda_link8", .reference = panda_circle(model)}),
-                  {.velocity_weight = 1e-3, .acceleration_weight = 1e-4});
+  auto set = tasks(PoseTask{.frame = "panda_link8", .reference = panda_circle(model)});
+  auto make = [&] {
+    if constexpr (Eliminated)
+      return PredictiveIK(model, param, eliminate_slack(set), {.velocity_weight = 1e-3, .acceleration_weight = 1e-4});
+    else
+      return PredictiveIK(model, param, set, {.velocity_weight = 1e-3, .acceleration_weight = 1e-4});
+  };
+  auto ik = make();
   const Eigen::Matrix<double, 7, 1> q0 = panda_q0();
   ik.reset(0.0, q0);
   int k = 0, failures = 0;
@@ -238,12 +244,20 @@ void BM_panda_chain_bspline_eliminated(benchmark::State& s) {
 }
 void BM_panda_static_newmark(benchmark::State& s) { panda_static_step(s, NewmarkBeta<>(0.005, 0.5, 11.0 / 12.0)); }
 void BM_panda_static_bspline(benchmark::State& s) { panda_static_step(s, CubicBSpline<5, 8>(0.005, 0.02)); }
+void BM_panda_static_newmark_eliminated(benchmark::State& s) {
+  panda_static_step<true>(s, NewmarkBeta<>(0.005, 0.5, 11.0 / 12.0));
+}
+void BM_panda_static_bspline_eliminated(benchmark::State& s) {
+  panda_static_step<true>(s, CubicBSpline<5, 8>(0.005, 0.02));
+}
 BENCHMARK(BM_panda_chain_newmark);
 BENCHMARK(BM_panda_chain_newmark_eliminated);
 BENCHMARK(BM_panda_static_newmark);
+BENCHMARK(BM_panda_static_newmark_eliminated);
 BENCHMARK(BM_panda_chain_bspline);
 BENCHMARK(BM_panda_chain_bspline_eliminated);
 BENCHMARK(BM_panda_static_bspline);
+BENCHMARK(BM_panda_static_bspline_eliminated);
 
 #ifdef PREDIK_BENCH_URDF
 const KinematicTree<double>& panda_tree() {

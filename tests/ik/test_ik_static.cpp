@@ -61,16 +61,25 @@ IkSettings<double, 6> settings_for() {
 }
 
 /// Runs both paths side by side for `steps` steps; returns the largest state difference.
-template <class Param>
+/// `Eliminated`: both in the slack-eliminated form (the static one by eliminate_slack(tasks(...))).
+template <bool Eliminated = false, class Param>
 double static_vs_dynamic(const Param& param, int steps, int& engaged) {
   const Chain6 chain = make_chain6();
   const Circle c = circle(chain);
   using Dynamic = PredictiveIK<Chain6, Param, ActiveSetSolver<double>>;
-  Dynamic dyn(chain, param, {Task<double>("tool", TaskKind::pose, c, 10.0, 1000.0)}, settings_for<Param>());
-  PredictiveIK stat(chain, param, tasks(PoseTask{.frame = "tool", .reference = c}), settings_for<Param>());
+  auto dyn_settings = settings_for<Param>();
+  dyn_settings.eliminate_slack = Eliminated;
+  Dynamic dyn(chain, param, {Task<double>("tool", TaskKind::pose, c, 10.0, 1000.0)}, dyn_settings);
+  auto set = [&] {
+    if constexpr (Eliminated)
+      return eliminate_slack(tasks(PoseTask{.frame = "tool", .reference = c}));
+    else
+      return tasks(PoseTask{.frame = "tool", .reference = c});
+  }();
+  PredictiveIK stat(chain, param, set, settings_for<Param>());
   using Static = decltype(stat);
   static_assert(Static::kStatic, "a SerialChain with a TaskSet must take the static path");
-  static_assert(Static::Problem::N == Param::num_blocks * 6 + Param::num_instants * 6);
+  static_assert(Static::Problem::N == Param::num_blocks * 6 + (Eliminated ? 0 : Param::num_instants * 6));
   static_assert(Static::Solver::N == Static::NX && Static::Solver::M == Static::MR);
   static_assert(!Dynamic::kStatic && Dynamic::Problem::N == Eigen::Dynamic);
   const Eigen::Matrix<double, 6, 1> q0 = Eigen::Matrix<double, 6, 1>::Constant(0.2);
@@ -104,6 +113,11 @@ TEST_CASE("static path: the same steps as the run-time path (all four parameteri
   CHECK(static_vs_dynamic(NewmarkBeta<>(0.005, 0.5, 11.0 / 12.0), 300, engaged) < 1e-12);
   CHECK(engaged > 0);  // the velocity limit was active on some steps
   CHECK(static_vs_dynamic(CubicBSpline<5, 8>(0.005, 0.02), 300, engaged) < 1e-12);
+  // the slack-eliminated form (a box-only QP for the one-step maps)
+  CHECK(static_vs_dynamic<true>(NewmarkBeta<>(0.005, 0.5, 11.0 / 12.0), 300, engaged) < 1e-12);
+  CHECK(engaged > 0);
+  CHECK(static_vs_dynamic<true>(Euler<>(0.005), 300, engaged) < 1e-12);
+  CHECK(static_vs_dynamic<true>(CubicBSpline<5, 8>(0.005, 0.02), 300, engaged) < 1e-12);
 }
 
 TEST_CASE("static path: no allocation at all, from construction on") {
@@ -112,15 +126,26 @@ TEST_CASE("static path: no allocation at all, from construction on") {
   const auto s = settings_for<NewmarkBeta<>>();
   auto set = tasks(PoseTask{.frame = "tool", .reference = c});
   const Eigen::Matrix<double, 6, 1> q0 = Eigen::Matrix<double, 6, 1>::Constant(0.2);
+  bool set_eliminated = false;
+  const auto eliminated = eliminate_slack(set);
+  auto steps_of = [&](auto& ik) {
+    ik.reset(0.0, q0);
+    int optimal = 0;
+    for (int k = 0; k < 200; ++k) optimal += ik.step().advanced ? 1 : 0;
+    return optimal;
+  };
   auto run = [&](auto param) {
     g_allocations = 0;
     g_counting = true;
     Eigen::internal::set_is_malloc_allowed(false);
     int optimal = 0;
-    {
+    if (set_eliminated) {
+      PredictiveIK ik(chain, param, eliminated, s);
+      static_assert(decltype(ik)::kStatic && decltype(ik)::kEliminate);
+      optimal = steps_of(ik);
+    } else {
       PredictiveIK ik(chain, param, set, s);
-      ik.reset(0.0, q0);
-      for (int k = 0; k < 200; ++k) optimal += ik.step().advanced ? 1 : 0;
+      optimal = steps_of(ik);
     }
     Eigen::internal::set_is_malloc_allowed(true);
     g_counting = false;
@@ -130,6 +155,9 @@ TEST_CASE("static path: no allocation at all, from construction on") {
   run(NewmarkBeta<>(0.005, 0.5, 11.0 / 12.0));
   run(CubicBSpline<5, 8>(0.005, 0.02));
   run(Euler<>(0.005));
+  set_eliminated = true;
+  run(NewmarkBeta<>(0.005, 0.5, 11.0 / 12.0));
+  run(CubicBSpline<5, 8>(0.005, 0.02));
   // the counter works: the run-time path allocates at construction
   g_allocations = 0;
   g_counting = true;
@@ -190,7 +218,7 @@ TEST_CASE("static path: errors name the task and the setting") {
         }).find("velocity_weight") != std::string::npos);
   CHECK(message_of([&] {
           PredictiveIK(chain, nb, tasks(PoseTask{.frame = "tool", .reference = c}), {.eliminate_slack = true});
-        }).find("eliminate_slack") != std::string::npos);
+        }).find("eliminate_slack(tasks(...))") != std::string::npos);
   CHECK(message_of([&] {
           PredictiveIK(chain, nb, tasks(PoseTask{.frame = "tool", .reference = c}),
                        {.jerk_limit = Eigen::VectorXd::Ones(4)});

@@ -33,6 +33,7 @@
 /// solver do not).
 
 #include <Eigen/Core>
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <type_traits>
@@ -99,15 +100,20 @@ class PredictiveIK {
   static constexpr bool kBox = P == 1 && B == 1;
   static constexpr int NA = NV == kDyn ? kDyn : B * NV;  ///< alpha
   static constexpr int MT = M == kDyn ? kDyn : P * M;    ///< task rows (and slacks) over the horizon
+  /// The slacks are substituted into the cost at compile time (eliminate_slack(tasks(...))).
+  static constexpr bool kEliminate = detail::is_slack_eliminated<Tasks>;
+  static constexpr int MS = kEliminate ? 0 : MT;  ///< slack variables and task rows of the QP
   /// Every size of the QP is a compile-time constant: the static path. It is taken when the model and the
   /// task set have fixed sizes and the QP's constraint matrix fits Eigen's limit for a fixed-size object
   /// (EIGEN_STACK_ALLOCATION_LIMIT, 128 KB by default); larger QPs get dynamic sizes, allocated at construction.
   static constexpr bool kStatic =
       NV != kDyn && M != kDyn &&
-      std::size_t(NA + MT) * std::size_t(MT + (kBox ? 0 : kNumDerivatives * P * NV)) * sizeof(Scalar) <=
+      std::size_t(NA + MS) * std::size_t(MS + (kBox ? 0 : kNumDerivatives * P * NV)) * sizeof(Scalar) <=
           std::size_t(EIGEN_STACK_ALLOCATION_LIMIT);
-  static constexpr int NX = kStatic ? NA + MT : kDyn;
-  static constexpr int MR = kStatic ? MT + (kBox ? 0 : kNumDerivatives * P * NV) : kDyn;
+  static constexpr int NX = kStatic ? NA + MS : kDyn;
+  /// At least one row: a box-only static QP (slacks eliminated) gets one zero row with infinite bounds,
+  /// since the fixed-size solver has no form without rows.
+  static constexpr int MR = kStatic ? std::max(1, MS + (kBox ? 0 : kNumDerivatives * P * NV)) : kDyn;
   using Solver =
       std::conditional_t<std::is_same_v<SolverArg, DefaultSolver>, ActiveSetSolver<Scalar, NX, MR>, SolverArg>;
   static_assert(QpSolver<Solver>, "PredictiveIK: the solver must model QpSolver (qp/solver_concept.hpp)");
@@ -137,11 +143,11 @@ class PredictiveIK {
       : model_(model), data_(model), param_(std::move(param)), tasks_(model, std::move(tasks)) {
     n_ = Eigen::Index(model_.nv());
     if (NV != kDyn && n_ != NV) throw std::invalid_argument("PredictiveIK: model.nv() differs from Model::NV");
-    eliminate_ = settings.eliminate_slack;
-    if (kStatic && eliminate_)
+    eliminate_ = settings.eliminate_slack || kEliminate;
+    if (kStatic && eliminate_ != kEliminate)
       throw std::invalid_argument(
-          "PredictiveIK: eliminate_slack needs a run-time task list (a compile-time task set keeps the slacks as "
-          "variables, so that every size is fixed)");
+          "PredictiveIK: eliminate_slack changes the QP's sizes, which are fixed for a compile-time task set: "
+          "write eliminate_slack(tasks(...)) instead of the setting");
     jacobian_prediction_ = settings.jacobian_prediction;
     warm_start_ = settings.warm_start;
     fixed_limit_tolerance_ = settings.fixed_limit_tolerance;
@@ -339,6 +345,10 @@ class PredictiveIK {
     for (int j = 0; j < P && ns_ > 0; ++j)
       for (Eigen::Index r = 0; r < m_; ++r) problem_.H(na_ + j * m_ + r, na_ + j * m_ + r) = lambda_rows_[r];
     problem_.A.setZero();
+    for (Eigen::Index r = task_rows_ + limit_rows_; r < problem_.A.rows(); ++r) {  // the padding row, if any
+      problem_.lA[r] = -std::numeric_limits<Scalar>::infinity();
+      problem_.uA[r] = std::numeric_limits<Scalar>::infinity();
+    }
     for (Eigen::Index r = 0; r < task_rows_; ++r) problem_.A(r, na_ + r) = Scalar(-1);
     Eigen::Index row = task_rows_;
     if (!kBox)
@@ -402,7 +412,7 @@ class PredictiveIK {
         problem_.lA.segment(j * m_, m_) = b_.segment(j * m_, m_) - res_rows_;
         problem_.uA.segment(j * m_, m_) = problem_.lA.segment(j * m_, m_);
       }
-    } else if constexpr (!kStatic) {  // the static path keeps the slacks (its sizes are fixed)
+    } else if constexpr (!kStatic || kEliminate) {  // sizes fixed for the slack form do not fit this form
       problem_.H = H0_;
       for (int j = 0; j < P; ++j) {
         const auto Gj = G_.middleRows(j * m_, m_);
@@ -508,6 +518,11 @@ PredictiveIK(const Model&, Param, TaskSet<Ts...>, IkSettings<typename Model::Sca
     -> PredictiveIK<Model, Param, DefaultSolver, TaskSet<Ts...>>;
 template <class Model, class Param, class... Ts>
 PredictiveIK(const Model&, Param, TaskSet<Ts...>) -> PredictiveIK<Model, Param, DefaultSolver, TaskSet<Ts...>>;
+template <class Model, class Param, class Set>
+PredictiveIK(const Model&, Param, SlackEliminated<Set>, IkSettings<typename Model::Scalar, Model::NV>)
+    -> PredictiveIK<Model, Param, DefaultSolver, SlackEliminated<Set>>;
+template <class Model, class Param, class Set>
+PredictiveIK(const Model&, Param, SlackEliminated<Set>) -> PredictiveIK<Model, Param, DefaultSolver, SlackEliminated<Set>>;
 template <class Model, class Param, class S>
 PredictiveIK(const Model&, Param, std::vector<Task<S>>, IkSettings<typename Model::Scalar, Model::NV>)
     -> PredictiveIK<Model, Param, DefaultSolver, std::vector<Task<S>>>;

@@ -96,6 +96,19 @@ TaskSet<std::decay_t<Ts>...> tasks(Ts&&... t) {
   return TaskSet<std::decay_t<Ts>...>{std::tuple<std::decay_t<Ts>...>(std::forward<Ts>(t)...)};
 }
 
+/// A task set whose slacks are substituted into the cost at compile time (the `eliminate_slack` form of
+/// docs/ik.md: same minimizer, no slack variables and no task rows), so that the static path can have it:
+/// `eliminate_slack(tasks(...))`.
+template <class Set>
+struct SlackEliminated {
+  Set set;
+};
+
+template <class... Ts>
+SlackEliminated<TaskSet<Ts...>> eliminate_slack(TaskSet<Ts...> set) {
+  return {std::move(set)};
+}
+
 namespace detail {
 
 /// Throws naming the task (`who()` builds the name only then: no allocation on success).
@@ -246,6 +259,14 @@ struct task_rows<Model, TaskSet<Ts...>> {
   static constexpr int value = all_fixed ? (0 + ... + Ts::rows) : Eigen::Dynamic;
 };
 
+template <class Model, class Set>
+struct task_rows<Model, SlackEliminated<Set>> : task_rows<Model, Set> {};
+
+template <class T>
+inline constexpr bool is_slack_eliminated = false;
+template <class Set>
+inline constexpr bool is_slack_eliminated<SlackEliminated<Set>> = true;
+
 /// The tasks inside the IK: a tuple of slots (compile-time set) or a vector of slots (run-time list).
 template <class Model, class Tasks>
 class TaskStore;
@@ -323,6 +344,12 @@ class TaskStore<Model, TaskSet<Ts...>> {
     return std::tuple<typename slot_of<Model, Ts>::type...>{make_slot(model, std::move(std::get<I>(set.items)))...};
   }
   std::tuple<typename slot_of<Model, Ts>::type...> slots_;
+};
+
+template <class Model, class Set>
+class TaskStore<Model, SlackEliminated<Set>> : public TaskStore<Model, Set> {
+ public:
+  TaskStore(const Model& model, SlackEliminated<Set> s) : TaskStore<Model, Set>(model, std::move(s.set)) {}
 };
 
 }  // namespace detail
