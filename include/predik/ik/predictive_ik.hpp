@@ -1,6 +1,6 @@
 #pragma once
 /// \file
-/// PredictiveIK<Model, Parameterization, Solver>: the receding-horizon QP of
+/// PredictiveIK<Model, Parameterization, Solver, Tasks>: the receding-horizon QP of
 /// Eq. 11 (Eq. 23 for Newmark-beta), in the corrected forms of docs/corrections.md.
 ///
 /// Variables x = [alpha; s]: alpha (B nv) parameterizes the future trajectory
@@ -9,13 +9,13 @@
 /// predicted instant j (times tau from the parameterization):
 ///
 ///   J_hat_t(tau_J) qdot_j = rdot_t(t_0 + tau_r) + K_t exp(-K_t tau_e) e_t(t_0) + s_{t,j}
-///   q-  <= q_j     <= q+,   qdot- <= qdot_j <= qdot+,   qddot- <= qddot_j <= qddot+
+///   q-  <= q_j     <= q+,   qdot- <= qdot_j <= qdot+,   qddot- <= qddot_j <= qddot+,   |qdddot_j| <= j+
 ///
 /// for every task t (only its selected rows), J_hat from Eq. 7 with the chosen
 /// order, e = [log(R_hat R^T)^vee; p_hat - p]. The cost is
 ///
 ///   sum_j 1/2 |q_j - q_ref|^2_{Q_q} + 1/2 |qdot_j|^2_{Q_qdot} + 1/2 |qddot_j|^2_{Q_qddot}
-///         + sum_t lambda_t / 2 |s_{t,j}|^2
+///         + 1/2 |qdddot_j|^2_{Q_qdddot} + sum_t lambda_t / 2 |s_{t,j}|^2
 ///
 /// with diagonal weights. With `eliminate_slack`, s = J_hat qdot - b is substituted
 /// into the cost (same minimizer, no equality rows). For one instant and one block
@@ -26,11 +26,13 @@
 /// the previous working set and, only when the solver reports `optimal` with a
 /// finite solution, advances the state to t_0 + dt (instant 0 of the map). Any
 /// other outcome is returned as a status and leaves the state untouched; the QP
-/// stays available (`problem()`) to be written out with `write_problem_json`.
+/// stays available (`problem()`) to be written out with `write_qp_json` (io/qp_json_write.hpp).
 ///
-/// Sizes are Eigen::Dynamic, allocated at construction: `step()` does not touch
-/// the heap (provided the model's kinematics, the reference callables and the
-/// solver do not).
+/// Sizes: with a compile-time model (SerialChain), a compile-time TaskSet and a
+/// fixed-size (or the default) solver, every size is a compile-time constant
+/// and nothing is allocated at all (the static path); otherwise they are
+/// Eigen::Dynamic, allocated at construction. `step()` never touches the heap
+/// (provided the model's kinematics, the reference callables and the solver do not).
 
 #include <Eigen/Core>
 #include <algorithm>
