@@ -39,7 +39,7 @@ test('ik_noalloc',
     link_with: test_main, dependencies: test_deps, cpp_args: test_args),
   suite: 'ik', timeout: 300)
 test('ik_static',
-  executable('test_ik_static', 'test_ik_static.cpp',
+  executable('test_ik_static', 'test_ik_static.cpp', 'test_ik_static_equal.cpp',
     override_options: ik_fast_build,
     link_with: test_main, dependencies: test_deps, cpp_args: test_args),
   suite: 'ik', timeout: 300)
