@@ -120,11 +120,6 @@ void check_gains(const Who& who, const G& gain, const W& weight) {
     throw std::invalid_argument(who() + ": slack weight lambda must be finite and > 0");
 }
 
-template <class T>
-inline constexpr bool is_task_set = false;
-template <class... Ts>
-inline constexpr bool is_task_set<TaskSet<Ts...>> = true;
-
 /// One frame task inside the IK: its frame, its rows of the 6-D motion vector (Rows of them, or a
 /// run-time count), the Jacobians and error at t_0. The same code serves both task forms.
 template <class Model, class Ref, int Rows>
