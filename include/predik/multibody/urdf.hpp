@@ -33,7 +33,7 @@
 #include <filesystem>
 #include <fstream>
 #include <limits>
-#include <map>
+#include <optional>
 #include <set>
 #include <sstream>
 #include <stdexcept>
@@ -124,38 +124,62 @@ class ConsoleBridgeCapture : public console_bridge::OutputHandler {
 
 /// What the validator learned about one <joint>, in document order.
 struct UrdfJointRecord {
-  const XmlElement* xml = nullptr;
+  const XmlElement* xml = nullptr;  ///< the element, while the validator runs
+  int line = 0;                     ///< its line
   std::string name;
   std::string type;
   std::string parent;
   std::string child;
+  std::size_t parent_index = 0, child_index = 0;  ///< the links' positions in document order
   bool has_lower = false, has_upper = false, has_velocity = false, has_effort = false;
 };
 
 /// Checks a URDF element tree and reports the first defect with its line.
 class UrdfValidator {
  public:
-  UrdfValidator(const XmlElement& robot, std::string source) : robot_(robot), source_(std::move(source)) {}
+  UrdfValidator(const XmlElement& robot, std::string source) : robot_(&robot), source_(std::move(source)) {}
 
   void run() {
-    if (robot_.name != "robot") fail(robot_, "the root element is <" + robot_.name + ">, expected <robot>");
-    for (const auto& e : robot_.children) {
+    if (robot_->name != "robot") fail(*robot_, "the root element is <" + robot_->name + ">, expected <robot>");
+    std::size_t num_links = 0, num_joints = 0;
+    for (const auto& e : robot_->children) {
+      num_links += e.name == "link";
+      num_joints += e.name == "joint";
+    }
+    links_.reserve(num_links);
+    link_order_.reserve(num_links);
+    joints_.reserve(num_joints);
+    joint_index_.reserve(num_joints);
+    for (const auto& e : robot_->children) {
       if (e.name == "link") check_link(e);
     }
-    if (links_.empty()) fail(robot_, "<robot> has no <link>");
-    for (const auto& e : robot_.children) {
+    if (links_.empty()) fail(*robot_, "<robot> has no <link>");
+    for (const auto& e : robot_->children) {
       if (e.name == "joint") check_joint(e);
     }
     for (const auto& j : joints_) check_mimic(j);
     check_topology();
+    // the records keep the lines, not the elements: the caller may release the
+    // document before urdfdom parses it again
+    for (auto& j : joints_) j.xml = nullptr;
+    links_ = {};
+    robot_ = nullptr;
   }
 
   const std::vector<std::string>& link_names() const { return link_order_; }
   const std::vector<UrdfJointRecord>& joints() const { return joints_; }
-  const std::string& root() const { return root_; }
+  const std::string& root() const { return link_order_[root_index_]; }
+  /// The root link's position in link_names().
+  std::size_t root_index() const { return root_index_; }
+  /// The position of joint `name` in joints(), or joints().size() when there is none.
+  std::size_t joint_index(const std::string& name) const {
+    const auto it = joint_index_.find(name);
+    return it == joint_index_.end() ? joints_.size() : it->second;
+  }
 
-  [[noreturn]] void fail(const XmlElement& at, const std::string& what) const {
-    throw UrdfError(source_ + ":" + std::to_string(at.line) + ": " + what);
+  [[noreturn]] void fail(const XmlElement& at, const std::string& what) const { fail(at.line, what); }
+  [[noreturn]] void fail(int line, const std::string& what) const {
+    throw UrdfError(source_ + ":" + std::to_string(line) + ": " + what);
   }
 
  private:
@@ -173,8 +197,11 @@ class UrdfValidator {
                               double max_magnitude = std::numeric_limits<double>::infinity()) const {
     const std::string* text = e.attribute(key);
     std::vector<double> out;
-    const std::string where =
-        owner + ": <" + e.name + "> attribute " + key + "=\"" + urdf_excerpt(text ? *text : "") + "\"";
+    out.reserve(static_cast<std::size_t>(count));
+    // the message's head, built only when a value is refused
+    const auto where = [&] {
+      return owner + ": <" + e.name + "> attribute " + key + "=\"" + urdf_excerpt(*text) + "\"";
+    };
     const char* p = text->data();
     const char* end = p + text->size();
     auto space = [](char c) { return c == ' ' || c == '\t' || c == '\n' || c == '\r'; };
@@ -183,21 +210,21 @@ class UrdfValidator {
       if (p == end) break;
       const char* tok_end = p;
       while (tok_end < end && !space(*tok_end)) ++tok_end;
-      const std::string token = urdf_excerpt(std::string(p, tok_end));
+      const auto token = [&] { return urdf_excerpt(std::string(p, tok_end)); };
       const char* num = p;
       if (num < tok_end && *num == '+') ++num;
       double v = 0;
       const auto [rest, ec] = std::from_chars(num, tok_end, v);
-      if (ec != std::errc() || rest != tok_end) fail(e, where + ": '" + token + "' is not a number");
-      if (!std::isfinite(v)) fail(e, where + ": '" + token + "' is not finite");
+      if (ec != std::errc() || rest != tok_end) fail(e, where() + ": '" + token() + "' is not a number");
+      if (!std::isfinite(v)) fail(e, where() + ": '" + token() + "' is not finite");
       if (std::abs(v) > max_magnitude)
-        fail(e, where + ": '" + token +
+        fail(e, where() + ": '" + token() +
                     "' is out of range (|value| <= " + urdf_excerpt(std::to_string(max_magnitude), 12) + ")");
       out.push_back(v);
       p = tok_end;
     }
     if (static_cast<int>(out.size()) != count)
-      fail(e, where + ": expected " + std::to_string(count) + (count == 1 ? " number" : " numbers") + ", got " +
+      fail(e, where() + ": expected " + std::to_string(count) + (count == 1 ? " number" : " numbers") + ", got " +
                   std::to_string(out.size()));
     return out;
   }
@@ -205,32 +232,36 @@ class UrdfValidator {
   void check_link(const XmlElement& e) {
     const std::string* name = e.attribute("name");
     if (!name || name->empty()) fail(e, "<link> without a name");
-    const auto [it, inserted] = links_.emplace(*name, &e);
+    const auto [it, inserted] = links_.emplace(*name, LinkEntry{&e, link_order_.size()});
     if (!inserted)
-      fail(e, "link " + quoted(*name) + " is defined twice (first on line " + std::to_string(it->second->line) + ")");
+      fail(e,
+           "link " + quoted(*name) + " is defined twice (first on line " + std::to_string(it->second.xml->line) + ")");
     link_order_.push_back(*name);
   }
 
-  const XmlElement& link_ref(const XmlElement& joint, const std::string& owner, const char* which,
-                             std::string& out) const {
+  const XmlElement& link_ref(const XmlElement& joint, const std::string& owner, const char* which, std::string& out,
+                             std::size_t& index) const {
     const XmlElement* ref = joint.child(which);
     if (!ref) fail(joint, owner + ": missing <" + which + " link=\"...\"/>");
     const std::string* link = ref->attribute("link");
     if (!link || link->empty()) fail(*ref, owner + ": <" + which + "> without a link attribute");
-    if (!links_.count(*link)) fail(*ref, owner + ": " + which + " link " + quoted(*link) + " does not exist");
+    const auto found = links_.find(*link);
+    if (found == links_.end()) fail(*ref, owner + ": " + which + " link " + quoted(*link) + " does not exist");
     out = *link;
+    index = found->second.index;
     return *ref;
   }
 
   void check_joint(const XmlElement& e) {
     UrdfJointRecord r;
     r.xml = &e;
+    r.line = e.line;
     const std::string* name = e.attribute("name");
     if (!name || name->empty()) fail(e, "<joint> without a name");
     r.name = *name;
     const std::string owner = "joint " + quoted(r.name);
     if (const auto it = joint_index_.find(r.name); it != joint_index_.end())
-      fail(e, owner + " is defined twice (first on line " + std::to_string(joints_[it->second].xml->line) + ")");
+      fail(e, owner + " is defined twice (first on line " + std::to_string(joints_[it->second].line) + ")");
     const std::string* type = e.attribute("type");
     if (!type) fail(e, owner + ": no type attribute");
     r.type = *type;
@@ -240,8 +271,8 @@ class UrdfValidator {
     if (r.type != "revolute" && r.type != "continuous" && r.type != "prismatic" && r.type != "fixed")
       fail(e,
            owner + ": unknown joint type " + quoted(r.type) + " (supported: revolute, continuous, prismatic, fixed)");
-    link_ref(e, owner, "parent", r.parent);
-    const XmlElement& child = link_ref(e, owner, "child", r.child);
+    link_ref(e, owner, "parent", r.parent, r.parent_index);
+    const XmlElement& child = link_ref(e, owner, "child", r.child, r.child_index);
     if (r.parent == r.child) fail(child, owner + ": parent and child are the same link " + quoted(r.child));
     if (const XmlElement* origin = e.child("origin")) {
       if (origin->attribute("xyz")) numbers(*origin, owner, "xyz", 3, kUrdfMaxMagnitude);
@@ -301,17 +332,14 @@ class UrdfValidator {
 
   void check_topology() {
     // links by index; parent[l]: the joint whose child is l (-1 for none)
-    std::unordered_map<std::string, std::size_t> index;
-    index.reserve(link_order_.size());
-    for (std::size_t l = 0; l < link_order_.size(); ++l) index.emplace(link_order_[l], l);
     std::vector<long> parent(link_order_.size(), -1);
     for (std::size_t k = 0; k < joints_.size(); ++k) {
       const UrdfJointRecord& j = joints_[k];
-      long& p = parent[index.at(j.child)];
+      long& p = parent[j.child_index];
       if (p >= 0) {
         const UrdfJointRecord& first = joints_[static_cast<std::size_t>(p)];
         fail(*j.xml, "joint " + quoted(j.name) + ": link " + quoted(j.child) + " already has the parent joint " +
-                         quoted(first.name) + " (line " + std::to_string(first.xml->line) +
+                         quoted(first.name) + " (line " + std::to_string(first.line) +
                          "); a link with two parents makes a loop, which a tree cannot hold");
       }
       p = static_cast<long>(k);
@@ -319,16 +347,16 @@ class UrdfValidator {
     std::vector<std::size_t> roots;
     for (std::size_t l = 0; l < link_order_.size(); ++l)
       if (parent[l] < 0) roots.push_back(l);
-    if (roots.empty()) fail(robot_, "no root link: every link has a parent joint, so the joints form a cycle");
+    if (roots.empty()) fail(*robot_, "no root link: every link has a parent joint, so the joints form a cycle");
     if (roots.size() > 1) {
       std::string names;
       for (std::size_t i = 0; i < roots.size() && i < 8; ++i)
         names += (names.empty() ? "" : ", ") + quoted(link_order_[roots[i]]);
       if (roots.size() > 8) names += ", ... (" + std::to_string(roots.size()) + " in all)";
-      fail(*links_.at(link_order_[roots[1]]),
+      fail(*links_.at(link_order_[roots[1]]).xml,
            "several root links (" + names + "): the links are not connected into one tree");
     }
-    root_ = link_order_[roots[0]];
+    root_index_ = roots[0];
     // every link must reach the root by walking up; otherwise it sits on a
     // cycle. Each link is walked once: 0 = not seen, 1 = on the current walk,
     // 2 = reaches the root.
@@ -341,7 +369,7 @@ class UrdfValidator {
       while (state[at] == 0) {
         state[at] = 1;
         walk.push_back(at);
-        at = index.at(joints_[static_cast<std::size_t>(parent[at])].parent);
+        at = joints_[static_cast<std::size_t>(parent[at])].parent_index;
       }
       if (state[at] == 1) {
         const UrdfJointRecord& j = joints_[static_cast<std::size_t>(parent[at])];
@@ -351,13 +379,17 @@ class UrdfValidator {
     }
   }
 
-  const XmlElement& robot_;
+  const XmlElement* robot_;  ///< the document, during run() only
   std::string source_;
-  std::unordered_map<std::string, const XmlElement*> links_;
+  struct LinkEntry {
+    const XmlElement* xml;
+    std::size_t index;  ///< position in link_order_
+  };
+  std::unordered_map<std::string, LinkEntry> links_;
   std::vector<std::string> link_order_;
   std::vector<UrdfJointRecord> joints_;
   std::unordered_map<std::string, std::size_t> joint_index_;  ///< name -> index in joints_
-  std::string root_;
+  std::size_t root_index_ = 0;
 };
 
 inline Eigen::Matrix3d rotation_from_urdf(const urdf::Rotation& r) {
@@ -370,15 +402,22 @@ PREDIK_INLINE KinematicTree<double> load_urdf_string(const std::string& xml, con
   using detail::XmlElement;
   constexpr double inf = std::numeric_limits<double>::infinity();
 
-  XmlElement robot;
-  try {
-    robot = detail::parse_xml(xml);
-  } catch (const detail::XmlSyntaxError& e) {
-    throw UrdfError(source_name + ":" + std::to_string(e.line) +
-                    ": malformed XML: " + detail::urdf_excerpt(e.what(), 200));
+  // our own reading (with line numbers) and the checks; the element tree is
+  // released before urdfdom reads the text again, so that the two never take
+  // memory at the same time
+  std::optional<detail::UrdfValidator> checked;
+  {
+    XmlElement robot;
+    try {
+      robot = detail::parse_xml(xml);
+    } catch (const detail::XmlSyntaxError& e) {
+      throw UrdfError(source_name + ":" + std::to_string(e.line) +
+                      ": malformed XML: " + detail::urdf_excerpt(e.what(), 200));
+    }
+    checked.emplace(robot, source_name);
+    checked->run();
   }
-  detail::UrdfValidator check(robot, source_name);
-  check.run();
+  const detail::UrdfValidator& check = *checked;
 
   urdf::ModelInterfaceSharedPtr model;
   // urdfdom's links own their children (shared_ptr), so releasing the root
@@ -409,22 +448,22 @@ PREDIK_INLINE KinematicTree<double> load_urdf_string(const std::string& xml, con
     throw UrdfError(source_name + ": urdfdom rejected the description: " +
                     (urdfdom_says.empty() ? std::string("(it gives no reason)") : urdfdom_says));
 
+  // the tree's links: the root first, then the others in document order;
+  // tree_link[l] is the tree index of the validator's link l
   KinematicTree<double> tree;
-  std::map<std::string, std::size_t> link_index;
-  link_index[check.root()] = tree.add_link(check.root());
-  for (const auto& l : check.link_names())
-    if (l != check.root()) link_index[l] = tree.add_link(l);
-
-  std::map<std::string, std::size_t> joint_index;
-  for (std::size_t i = 0; i < check.joints().size(); ++i) joint_index[check.joints()[i].name] = i;
+  const auto& link_names = check.link_names();
+  std::vector<std::size_t> tree_link(link_names.size());
+  tree_link[check.root_index()] = tree.add_link(check.root());
+  for (std::size_t l = 0; l < link_names.size(); ++l)
+    if (l != check.root_index()) tree_link[l] = tree.add_link(link_names[l]);
 
   for (const auto& rec : check.joints()) {
     const auto joint = model->getJoint(rec.name);
-    if (!joint) check.fail(*rec.xml, "joint '" + rec.name + "': urdfdom dropped it");
+    if (!joint) check.fail(rec.line, "joint '" + rec.name + "': urdfdom dropped it");
     TreeJoint<double> j;
     j.name = rec.name;
-    j.parent_link = link_index.at(rec.parent);
-    j.child_link = link_index.at(rec.child);
+    j.parent_link = tree_link[rec.parent_index];
+    j.child_link = tree_link[rec.child_index];
     const auto& pose = joint->parent_to_joint_origin_transform;
     j.placement.R = detail::rotation_from_urdf(pose.rotation);
     j.placement.p = Eigen::Vector3d(pose.position.x, pose.position.y, pose.position.z);
@@ -441,7 +480,7 @@ PREDIK_INLINE KinematicTree<double> load_urdf_string(const std::string& xml, con
         j.type = JointType::fixed;
         break;
       default:
-        check.fail(*rec.xml, "joint '" + rec.name + "': unsupported joint type '" + rec.type + "'");
+        check.fail(rec.line, "joint '" + rec.name + "': unsupported joint type '" + rec.type + "'");
     }
     if (joint->limits) {
       const auto& lim = *joint->limits;
@@ -453,15 +492,15 @@ PREDIK_INLINE KinematicTree<double> load_urdf_string(const std::string& xml, con
       j.limits.effort = rec.has_effort ? lim.effort : inf;
     }
     if (joint->mimic) {
-      const auto master = joint_index.find(joint->mimic->joint_name);
-      if (master == joint_index.end())
-        check.fail(*rec.xml, "joint '" + rec.name + "': mimic of unknown joint '" + joint->mimic->joint_name + "'");
-      j.mimic = MimicCoupling<double>{master->second, joint->mimic->multiplier, joint->mimic->offset};
+      const std::size_t master = check.joint_index(joint->mimic->joint_name);
+      if (master == check.joints().size())
+        check.fail(rec.line, "joint '" + rec.name + "': mimic of unknown joint '" + joint->mimic->joint_name + "'");
+      j.mimic = MimicCoupling<double>{master, joint->mimic->multiplier, joint->mimic->offset};
     }
     try {
       tree.add_joint(std::move(j));
     } catch (const std::invalid_argument& e) {
-      check.fail(*rec.xml, e.what());
+      check.fail(rec.line, e.what());
     }
   }
   try {
