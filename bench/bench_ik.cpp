@@ -61,15 +61,29 @@ struct PlanarCircle {
   }
 };
 
-/// The planar B-spline step on the static path (same problem as BM_planar_bspline).
-void BM_planar_static_bspline(benchmark::State& state) {
+/// The planar B-spline step on the static path (same problem as BM_planar_bspline). With Kinds = limit::all
+/// the QP has rows for every limit kind at every instant; the arm limits only velocities, which
+/// limit_kinds<limit::velocity> tells at compile time (BM_planar_static_bspline_limited; `_eliminated`:
+/// eliminate_slack(limit_kinds<limit::velocity>(tasks(...))), 8 variables and 32 rows).
+template <unsigned Kinds = limit::all, bool Eliminated = false>
+void planar_static_bspline(benchmark::State& state) {
   const p4::Chain chain = p4::make_chain();
   p4::Options o;
   const PlanarCircle c{p4::Reference(p4::tip_position(chain, p4::initial_q()))};
-  PredictiveIK ik(
-      chain, CubicBSpline<5, 8>(0.005, 0.02),
-      tasks(PositionTask<PlanarCircle, axes::xy>{.frame = "tip", .reference = c, .gain = o.K, .weight = o.lambda}),
-      {.velocity_weight = o.w_vel, .acceleration_weight = o.w_acc});
+  auto set =
+      tasks(PositionTask<PlanarCircle, axes::xy>{.frame = "tip", .reference = c, .gain = o.K, .weight = o.lambda});
+  auto make = [&] {
+    if constexpr (Kinds == limit::all)
+      return PredictiveIK(chain, CubicBSpline<5, 8>(0.005, 0.02), set,
+                          {.velocity_weight = o.w_vel, .acceleration_weight = o.w_acc});
+    else if constexpr (Eliminated)
+      return PredictiveIK(chain, CubicBSpline<5, 8>(0.005, 0.02), eliminate_slack(limit_kinds<Kinds>(set)),
+                          {.velocity_weight = o.w_vel, .acceleration_weight = o.w_acc});
+    else
+      return PredictiveIK(chain, CubicBSpline<5, 8>(0.005, 0.02), limit_kinds<Kinds>(set),
+                          {.velocity_weight = o.w_vel, .acceleration_weight = o.w_acc});
+  };
+  auto ik = make();
   ik.solver().settings().tolerance = o.solver_tolerance;
   ik.reset(0.0, p4::initial_q());
   int k = 0;
@@ -90,7 +104,14 @@ BENCHMARK(BM_planar_standard);
 BENCHMARK(BM_planar_explicit);
 BENCHMARK(BM_planar_newmark);
 BENCHMARK(BM_planar_bspline);
+void BM_planar_static_bspline(benchmark::State& s) { planar_static_bspline(s); }
+void BM_planar_static_bspline_limited(benchmark::State& s) { planar_static_bspline<limit::velocity>(s); }
+void BM_planar_static_bspline_eliminated_limited(benchmark::State& s) {
+  planar_static_bspline<limit::velocity, true>(s);
+}
 BENCHMARK(BM_planar_static_bspline);
+BENCHMARK(BM_planar_static_bspline_limited);
+BENCHMARK(BM_planar_static_bspline_eliminated_limited);
 
 /// The whole 800-step run (IK built once outside the loop, reset inside).
 void BM_planar_run_newmark(benchmark::State& state) {

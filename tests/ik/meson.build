@@ -43,6 +43,12 @@ test('ik_static',
     override_options: ik_fast_build,
     link_with: test_main, dependencies: test_deps, cpp_args: test_args),
   suite: 'ik', timeout: 300)
+# its own executable: it replaces the global operator new to count allocations
+test('ik_static_limits',
+  executable('test_ik_static_limits', 'test_ik_static_limits.cpp',
+    override_options: ik_fast_build,
+    link_with: test_main, dependencies: test_deps, cpp_args: test_args),
+  suite: 'ik', timeout: 300)
 test('ik_jerk',
   executable('test_ik_jerk', 'test_ik_jerk.cpp',
     override_options: ik_fast_build,

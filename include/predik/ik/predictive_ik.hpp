@@ -33,10 +33,13 @@
 /// and nothing is allocated at all (the static path); otherwise they are
 /// Eigen::Dynamic, allocated at construction. `step()` never touches the heap
 /// (provided the model's kinematics, the reference callables and the solver do not).
+/// With several instants or blocks, a static QP has limit rows for every derivative
+/// kind unless the task set names the limited kinds: limit_kinds<K>(tasks(...)).
 
 #include <Eigen/Core>
 #include <algorithm>
 #include <array>
+#include <bit>
 #include <cmath>
 #include <type_traits>
 #include <limits>
@@ -105,17 +108,21 @@ class PredictiveIK {
   /// The slacks are substituted into the cost at compile time (eliminate_slack(tasks(...))).
   static constexpr bool kEliminate = detail::is_slack_eliminated<Tasks>;
   static constexpr int MS = kEliminate ? 0 : MT;  ///< slack variables and task rows of the QP
+  /// The kinds of limits the QP may have (limit_kinds<...>(tasks(...)); every kind otherwise): on the static
+  /// path each of them has a row (or a bound) at every instant, the other kinds none.
+  static constexpr unsigned kLimitKinds = detail::limit_kinds_of<Tasks>;
+  static constexpr int kNumLimitKinds = std::popcount(kLimitKinds);
   /// Every size of the QP is a compile-time constant: the static path. It is taken when the model and the
   /// task set have fixed sizes and the QP's constraint matrix fits Eigen's limit for a fixed-size object
   /// (EIGEN_STACK_ALLOCATION_LIMIT, 128 KB by default); larger QPs get dynamic sizes, allocated at construction.
   static constexpr bool kStatic =
       NV != kDyn && M != kDyn &&
-      std::size_t(NA + MS) * std::size_t(MS + (kBox ? 0 : kNumDerivatives * P * NV)) * sizeof(Scalar) <=
+      std::size_t(NA + MS) * std::size_t(MS + (kBox ? 0 : kNumLimitKinds * P * NV)) * sizeof(Scalar) <=
           std::size_t(EIGEN_STACK_ALLOCATION_LIMIT);
   static constexpr int NX = kStatic ? NA + MS : kDyn;
   /// At least one row: a box-only static QP (slacks eliminated) gets one zero row with infinite bounds,
   /// since the fixed-size solver has no form without rows.
-  static constexpr int MR = kStatic ? std::max(1, MS + (kBox ? 0 : kNumDerivatives * P * NV)) : kDyn;
+  static constexpr int MR = kStatic ? std::max(1, MS + (kBox ? 0 : kNumLimitKinds * P * NV)) : kDyn;
   using Solver =
       std::conditional_t<std::is_same_v<SolverArg, DefaultSolver>, ActiveSetSolver<Scalar, NX, MR>, SolverArg>;
   static_assert(QpSolver<Solver>, "PredictiveIK: the solver must model QpSolver (qp/solver_concept.hpp)");
@@ -195,11 +202,19 @@ class PredictiveIK {
                                       std::to_string(k));
     }
     for (int kind = 1; kind < kNumDerivatives; ++kind) lo_[kind] = -hi_[kind];
+    for (int kind = 0; kind < kNumDerivatives; ++kind) weighted_[kind] = (weight_[kind].array() != Scalar(0)).any();
     for (int kind = 0; kind < kNumDerivatives; ++kind) {
-      // the static path has a row for every kind (its sizes are fixed); the others only for limited kinds
-      limited_[kind] = kStatic;
+      // the static path has a row for every allowed kind (its sizes are fixed); the others only for limited kinds
+      const bool allowed = (kLimitKinds >> kind) & 1u;
+      limited_[kind] = kStatic && !kBox && allowed;  // (bounds need no fixed size)
       for (Eigen::Index k = 0; k < n_; ++k)
-        if (std::isfinite(double(lo_[kind][k])) || std::isfinite(double(hi_[kind][k]))) limited_[kind] = true;
+        if (std::isfinite(double(lo_[kind][k])) || std::isfinite(double(hi_[kind][k]))) {
+          if (!allowed)
+            throw std::invalid_argument(std::string("PredictiveIK: a finite ") + derivative_name(Derivative(kind)) +
+                                        " limit at coordinate " + std::to_string(k) +
+                                        ", but the task set's limit_kinds exclude that kind");
+          limited_[kind] = true;
+        }
     }
 
     na_ = Eigen::Index(B) * n_;
@@ -270,7 +285,7 @@ class PredictiveIK {
       out.status = solver_.solve(problem_, result_);
       out.iterations = result_.iterations;
       out.objective = result_.objective;
-      if (out.status == QpStatus::optimal && !result_.x.allFinite()) out.status = QpStatus::numerical_issue;
+      if (out.status == QpStatus::optimal && !all_finite(result_.x)) out.status = QpStatus::numerical_issue;
     }
     if (out.status != QpStatus::optimal) {
       warm_ = false;
@@ -327,6 +342,41 @@ class PredictiveIK {
 
   const auto& map(int kind) const { return param_.map(Derivative(kind)); }
 
+  /// Rows of instant j (m of them) of a task-row matrix or vector, with the compile-time count where known.
+  template <class X>
+  static auto rows_of(X& x, int j, Eigen::Index m) {
+    return x.template middleRows<M>(j * m, m);
+  }
+  template <class X>
+  static auto segment_of(X& x, int j, Eigen::Index m) {
+    return x.template segment<M>(j * m, m);
+  }
+  /// Block i of nv entries of a vector over alpha.
+  template <class X>
+  static auto block_of(X& x, int i, Eigen::Index n) {
+    return x.template segment<NV>(i * n, n);
+  }
+
+  /// a * b; on the static path coefficient-wise and inlined (Eigen sends a fixed-size matrix-vector
+  /// product, or a product at its size threshold, to its general kernels with run-time sizes).
+  template <class L, class R>
+  static auto product(const L& a, const R& b) {
+    if constexpr (kStatic)
+      return a.lazyProduct(b);
+    else
+      return a * b;
+  }
+
+  /// Every entry finite: x * 0 is 0 for a finite x and NaN otherwise; one vectorizable reduction
+  /// instead of allFinite()'s per-entry test.
+  template <class X>
+  static bool all_finite(const Eigen::MatrixBase<X>& x) {
+    if constexpr (std::is_floating_point_v<Scalar>)
+      return (x.array() * Scalar(0)).sum() == Scalar(0);
+    else
+      return x.allFinite();
+  }
+
   /// H's weight part (constant), the slack diagonal, the -I of the task rows and the limit rows of A.
   void build_constant_parts() {
     H0_.setZero(na_, na_);
@@ -367,7 +417,7 @@ class PredictiveIK {
   /// violated, invalid_input on a non-finite state or reference.
   bool assemble(QpStatus& failure) {
     const Scalar inf = std::numeric_limits<Scalar>::infinity();
-    if (!state_.q.allFinite() || !state_.dq.allFinite() || !state_.ddq.allFinite()) {
+    if (!all_finite(state_.q) || !all_finite(state_.dq) || !all_finite(state_.ddq)) {
       failure = QpStatus::invalid_input;
       return false;
     }
@@ -384,7 +434,7 @@ class PredictiveIK {
       for (int kind = 0; kind < kNumDerivatives; ++kind)
         param_.offset(Derivative(kind), j, state_.q, state_.dq, state_.ddq, offsets_[kind].col(j));
     }
-    if (!G_.allFinite() || !b_.allFinite()) {
+    if (!all_finite(G_) || !all_finite(b_)) {
       failure = QpStatus::invalid_input;
       return false;
     }
@@ -393,6 +443,7 @@ class PredictiveIK {
     auto& g = problem_.g;
     g.setZero();
     for (int kind = 0; kind < kNumDerivatives; ++kind) {
+      if (!weighted_[kind]) continue;  // a zero weight adds nothing
       const auto& C = map(kind).C;
       for (int j = 0; j < P; ++j) {
         if (kind == 0)
@@ -400,7 +451,7 @@ class PredictiveIK {
         else
           res_n_ = weight_[kind].cwiseProduct(offsets_[kind].col(j));
         for (int i = 0; i < B; ++i)
-          if (C(j, i) != Scalar(0)) g.segment(i * n_, n_) += C(j, i) * res_n_;
+          if (C(j, i) != Scalar(0)) block_of(g, i, n_) += C(j, i) * res_n_;
       }
     }
 
@@ -408,24 +459,25 @@ class PredictiveIK {
     const auto& Cv = param_.velocity.C;
     if (!eliminate_) {
       for (int j = 0; j < P; ++j) {
-        const auto Gj = G_.middleRows(j * m_, m_);
-        res_rows_.noalias() = Gj * offsets_[1].col(j);
-        for (int i = 0; i < B; ++i) problem_.A.block(j * m_, i * n_, m_, n_) = Cv(j, i) * Gj;
-        problem_.lA.segment(j * m_, m_) = b_.segment(j * m_, m_) - res_rows_;
-        problem_.uA.segment(j * m_, m_) = problem_.lA.segment(j * m_, m_);
+        const auto Gj = rows_of(G_, j, m_);
+        res_rows_.noalias() = product(Gj, offsets_[1].col(j));
+        for (int i = 0; i < B; ++i) problem_.A.template block<M, NV>(j * m_, i * n_, m_, n_) = Cv(j, i) * Gj;
+        segment_of(problem_.lA, j, m_) = segment_of(b_, j, m_) - res_rows_;
+        segment_of(problem_.uA, j, m_) = segment_of(problem_.lA, j, m_);
       }
     } else if constexpr (!kStatic || kEliminate) {  // sizes fixed for the slack form do not fit this form
       problem_.H = H0_;
       for (int j = 0; j < P; ++j) {
-        const auto Gj = G_.middleRows(j * m_, m_);
+        const auto Gj = rows_of(G_, j, m_);
         GL_.noalias() = lambda_rows_.asDiagonal() * Gj;
-        W_.noalias() = Gj.transpose() * GL_;
-        res_rows_.noalias() = Gj * offsets_[1].col(j);
-        res_rows_ -= b_.segment(j * m_, m_);
-        res_n_.noalias() = GL_.transpose() * res_rows_;
+        W_.noalias() = product(Gj.transpose(), GL_);
+        res_rows_.noalias() = product(Gj, offsets_[1].col(j));
+        res_rows_ -= segment_of(b_, j, m_);
+        res_n_.noalias() = product(GL_.transpose(), res_rows_);
         for (int i1 = 0; i1 < B; ++i1) {
-          g.segment(i1 * n_, n_) += Cv(j, i1) * res_n_;
-          for (int i2 = 0; i2 < B; ++i2) problem_.H.block(i1 * n_, i2 * n_, n_, n_) += (Cv(j, i1) * Cv(j, i2)) * W_;
+          block_of(g, i1, n_) += Cv(j, i1) * res_n_;
+          for (int i2 = 0; i2 < B; ++i2)
+            problem_.H.template block<NV, NV>(i1 * n_, i2 * n_, n_, n_) += (Cv(j, i1) * Cv(j, i2)) * W_;
         }
       }
     }
@@ -463,8 +515,8 @@ class PredictiveIK {
       for (int j = 0; j < P; ++j)
         for (int kind = 0; kind < kNumDerivatives; ++kind) {
           if (!limited_[kind]) continue;
-          problem_.lA.segment(row, n_) = lo_[kind] - offsets_[kind].col(j);
-          problem_.uA.segment(row, n_) = hi_[kind] - offsets_[kind].col(j);
+          problem_.lA.template segment<NV>(row, n_) = lo_[kind] - offsets_[kind].col(j);
+          problem_.uA.template segment<NV>(row, n_) = hi_[kind] - offsets_[kind].col(j);
           row += n_;
         }
     }
@@ -474,8 +526,8 @@ class PredictiveIK {
   void compute_slack() {
     for (int j = 0; j < P; ++j) {
       param_.evaluate(Derivative::velocity, j, result_.x.head(na_), offsets_[1].col(j), res_n_);
-      slack_.segment(j * m_, m_).noalias() = G_.middleRows(j * m_, m_) * res_n_;
-      slack_.segment(j * m_, m_) -= b_.segment(j * m_, m_);
+      segment_of(slack_, j, m_).noalias() = product(rows_of(G_, j, m_), res_n_);
+      segment_of(slack_, j, m_) -= segment_of(b_, j, m_);
     }
   }
 
@@ -495,7 +547,7 @@ class PredictiveIK {
   bool eliminate_ = false, warm_start_ = true;
   Scalar fixed_limit_tolerance_{1e-9};
   Eigen::Index n_ = 0, m_ = 0, na_ = 0, ns_ = 0, task_rows_ = 0, limit_rows_ = 0;
-  std::array<bool, kNumDerivatives> limited_{};
+  std::array<bool, kNumDerivatives> limited_{}, weighted_{};
   std::array<VectorV, kNumDerivatives> weight_, lo_, hi_;
   VectorV posture_;
   State state_;
@@ -524,7 +576,14 @@ template <class Model, class Param, class Set>
 PredictiveIK(const Model&, Param, SlackEliminated<Set>, IkSettings<typename Model::Scalar, Model::NV>)
     -> PredictiveIK<Model, Param, DefaultSolver, SlackEliminated<Set>>;
 template <class Model, class Param, class Set>
-PredictiveIK(const Model&, Param, SlackEliminated<Set>) -> PredictiveIK<Model, Param, DefaultSolver, SlackEliminated<Set>>;
+PredictiveIK(const Model&, Param, SlackEliminated<Set>)
+    -> PredictiveIK<Model, Param, DefaultSolver, SlackEliminated<Set>>;
+template <class Model, class Param, class Set, unsigned Kinds>
+PredictiveIK(const Model&, Param, LimitKinds<Set, Kinds>, IkSettings<typename Model::Scalar, Model::NV>)
+    -> PredictiveIK<Model, Param, DefaultSolver, LimitKinds<Set, Kinds>>;
+template <class Model, class Param, class Set, unsigned Kinds>
+PredictiveIK(const Model&, Param, LimitKinds<Set, Kinds>)
+    -> PredictiveIK<Model, Param, DefaultSolver, LimitKinds<Set, Kinds>>;
 template <class Model, class Param, class S>
 PredictiveIK(const Model&, Param, std::vector<Task<S>>, IkSettings<typename Model::Scalar, Model::NV>)
     -> PredictiveIK<Model, Param, DefaultSolver, std::vector<Task<S>>>;

@@ -109,6 +109,35 @@ SlackEliminated<TaskSet<Ts...>> eliminate_slack(TaskSet<Ts...> set) {
   return {std::move(set)};
 }
 
+/// Derivative kinds that may be limited (bit k is Derivative k), for limit_kinds<...>(tasks(...)).
+namespace limit {
+inline constexpr unsigned none = 0, position = 1, velocity = 2, acceleration = 4, jerk = 8, all = 15;
+}  // namespace limit
+
+/// A task set with the kinds of limits the QP has, known at compile time: the static path then has rows
+/// (or bounds) only for these kinds, instead of rows for every kind at every instant, most of them with
+/// infinite bounds. A finite limit of another kind (from the settings or the model) is refused at
+/// construction. Without it every kind is kept (Kinds = limit::all). `limit_kinds<limit::velocity>(tasks(...))`;
+/// it combines with eliminate_slack in either order.
+template <class Set, unsigned Kinds>
+struct LimitKinds {
+  static_assert(Kinds <= limit::all, "LimitKinds: Kinds is a mask of limit::position | velocity | acceleration | jerk");
+  Set set;
+};
+
+template <unsigned Kinds, class... Ts>
+LimitKinds<TaskSet<Ts...>, Kinds> limit_kinds(TaskSet<Ts...> set) {
+  return {std::move(set)};
+}
+template <unsigned Kinds, class Set>
+LimitKinds<SlackEliminated<Set>, Kinds> limit_kinds(SlackEliminated<Set> set) {
+  return {std::move(set)};
+}
+template <unsigned Kinds, class... Ts>
+LimitKinds<SlackEliminated<TaskSet<Ts...>>, Kinds> eliminate_slack(LimitKinds<TaskSet<Ts...>, Kinds> set) {
+  return {SlackEliminated<TaskSet<Ts...>>{std::move(set.set)}};
+}
+
 namespace detail {
 
 /// Throws naming the task (`who()` builds the name only then: no allocation on success).
@@ -257,10 +286,21 @@ struct task_rows<Model, TaskSet<Ts...>> {
 template <class Model, class Set>
 struct task_rows<Model, SlackEliminated<Set>> : task_rows<Model, Set> {};
 
+template <class Model, class Set, unsigned Kinds>
+struct task_rows<Model, LimitKinds<Set, Kinds>> : task_rows<Model, Set> {};
+
 template <class T>
 inline constexpr bool is_slack_eliminated = false;
 template <class Set>
 inline constexpr bool is_slack_eliminated<SlackEliminated<Set>> = true;
+template <class Set, unsigned Kinds>
+inline constexpr bool is_slack_eliminated<LimitKinds<Set, Kinds>> = is_slack_eliminated<Set>;
+
+/// The kinds of limits a task container allows (limit::all but for limit_kinds<...>(tasks(...))).
+template <class T>
+inline constexpr unsigned limit_kinds_of = limit::all;
+template <class Set, unsigned Kinds>
+inline constexpr unsigned limit_kinds_of<LimitKinds<Set, Kinds>> = Kinds;
 
 /// The tasks inside the IK: a tuple of slots (compile-time set) or a vector of slots (run-time list).
 template <class Model, class Tasks>
@@ -345,6 +385,12 @@ template <class Model, class Set>
 class TaskStore<Model, SlackEliminated<Set>> : public TaskStore<Model, Set> {
  public:
   TaskStore(const Model& model, SlackEliminated<Set> s) : TaskStore<Model, Set>(model, std::move(s.set)) {}
+};
+
+template <class Model, class Set, unsigned Kinds>
+class TaskStore<Model, LimitKinds<Set, Kinds>> : public TaskStore<Model, Set> {
+ public:
+  TaskStore(const Model& model, LimitKinds<Set, Kinds> s) : TaskStore<Model, Set>(model, std::move(s.set)) {}
 };
 
 }  // namespace detail

@@ -109,7 +109,8 @@ struct LinearMap {
     const auto& C = map(d).C;
     const Eigen::Index n = off.size();
     out = off;
-    for (int i = 0; i < B_; ++i) out += C(j, i) * alpha.segment(Eigen::Index(i) * n, n);
+    for (int i = 0; i < B_; ++i)
+      out += C(j, i) * alpha.template segment<Off::RowsAtCompileTime>(Eigen::Index(i) * n, n);
   }
 
  protected:
