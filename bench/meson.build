@@ -27,6 +27,13 @@ executable('bench_ik', 'bench_ik.cpp',
   dependencies: [predik_urdf_dep, benchmark_dep],
   cpp_args: bench_args)
 
+# ---- urdf: loading time against the document's size, and urdfdom's parse alone (bench/bench_urdf.cpp)
+if urdfdom_dep.found()
+  executable('bench_urdf', 'bench_urdf.cpp',
+    dependencies: [predik_urdf_dep, benchmark_dep],
+    cpp_args: bench_args)
+endif
+
 # ---- qp: dumps stretches of real IK QPs into tests/data/qp_sequences/ (bench/dump_ik_qps.cpp)
 if urdfdom_dep.found()
   executable('dump_ik_qps', 'dump_ik_qps.cpp',
