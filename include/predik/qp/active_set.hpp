@@ -269,16 +269,18 @@ class ActiveSetSolver {
         for (Eigen::Index j = 0; j < i; ++j)
           if (abs(p.H(i, j) - p.H(j, i)) > sym_tol) return false;
     }
+    // l <= u with l < inf and u > -inf (false for NaN): branch-free, so it vectorizes
     const Scalar inf = std::numeric_limits<Scalar>::infinity();
+    bool ok = true;
     for (Eigen::Index i = 0; i < n; ++i) {
       const Scalar l = p.lb(i), u = p.ub(i);
-      if (l != l || u != u || l > u || l == inf || u == -inf) return false;
+      ok &= (l <= u) & (l < inf) & (u > -inf);
     }
     for (Eigen::Index j = 0; j < m; ++j) {
       const Scalar l = p.lA(j), u = p.uA(j);
-      if (l != l || u != u || l > u || l == inf || u == -inf) return false;
+      ok &= (l <= u) & (l < inf) & (u > -inf);
     }
-    return true;
+    return ok;
   }
 
   bool ws_valid(const Result& res, Eigen::Index n, Eigen::Index m) const {

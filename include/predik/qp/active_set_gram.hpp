@@ -335,11 +335,12 @@ class GramDualMethod {
     Scalar* w = &Wc_(0, j);
     if (!wok_(j)) {
       const Eigen::Index n = n_;
-      Eigen::Map<Eigen::Matrix<Scalar, Eigen::Dynamic, 1>> wm(w, n);
-      if (diag_)
-        wm = p.A.row(j).transpose().cwiseProduct(hinv_.head(n));
-      else
+      if (diag_) {
+        for (Eigen::Index i = 0; i < n; ++i) w[i] = p.A(j, i) * hinv_(i);
+      } else {
+        Eigen::Map<Eigen::Matrix<Scalar, Eigen::Dynamic, 1>> wm(w, n);
         wm.noalias() = Hinv_.topLeftCorner(n, n) * p.A.row(j).transpose();
+      }
       wok_(j) = true;
     }
     return w;
@@ -351,6 +352,10 @@ class GramDualMethod {
     if (c < n && d < n) {
       if (diag_) return c == d ? hinv_(c) : Scalar(0);
       return Hinv_(c, d);
+    }
+    if (diag_) {  // a row and a bound: a_j(i) / H_ii, no column of H^{-1} needed
+      if (c < n) return p.A(d - n, c) * hinv_(c);
+      if (d < n) return p.A(c - n, d) * hinv_(d);
     }
     if (c < n) return wcol(p, d - n)[c];
     if (d < n) return wcol(p, c - n)[d];
@@ -384,16 +389,25 @@ class GramDualMethod {
   /// x = x0 + H^{-1} (N_W u + [extra] u_e n_e)
   void form_x(const Problem& p, Eigen::Index extra, int eside, Scalar ue) {
     const Eigen::Index n = n_;
-    x_.head(n) = x0_.head(n);
+    Scalar* x = x_.data();
+    for (Eigen::Index i = 0; i < n; ++i) x[i] = x0_(i);
+    // plain axpys for small n (the IK's one-step QPs), where a vectorized segment's set-up
+    // dominates; vectorized otherwise
+    auto axpy = [this, x, n](Scalar lam, const Scalar* v) {
+      if (n > 32)
+        x_.head(n) += lam * cmap(v);
+      else
+        for (Eigen::Index i = 0; i < n; ++i) x[i] += lam * v[i];
+    };
     auto add = [&](Eigen::Index c, Scalar lam) {
       if (lam == Scalar(0)) return;
       if (c < n) {
         if (diag_)
-          x_(c) += lam * hinv_(c);
+          x[c] += lam * hinv_(c);
         else
-          x_.head(n) += lam * Hinv_.col(c).head(n);
+          axpy(lam, &Hinv_(0, c));
       } else {
-        x_.head(n) += lam * cmap(wcol(p, c - n));
+        axpy(lam, wcol(p, c - n));
       }
     };
     for (Eigen::Index i = 0; i < ws_.size(); ++i) add(ws_.id(i), ws_.side(i) > 0 ? ws_.lambda(i) : -ws_.lambda(i));

@@ -144,10 +144,13 @@ class WarmGuess {
     // --- verify: finite, primal feasibility of every bound and row, W held ---
     // (x * 0 is 0 for finite x, NaN otherwise)
     if (!((x_.head(n).array() * Scalar(0)).sum() + (r_.head(kr).array() * Scalar(0)).sum() == Scalar(0))) return false;
-    for (Eigen::Index a = 0; a < f; ++a) {
-      const Eigen::Index i = free_(a);
-      if (x_(i) - p.lb(i) < -feas_tol(p.lb(i)) || p.ub(i) - x_(i) < -feas_tol(p.ub(i))) return false;
+    // every variable (a fixed one sits exactly on its bound): branch-free, so it vectorizes
+    bool off = false;
+    for (Eigen::Index i = 0; i < n; ++i) {
+      const Scalar xi = x_(i), l = p.lb(i), u = p.ub(i);
+      off |= (xi - l < -feas_tol(l)) | (u - xi < -feas_tol(u));
     }
+    if (off) return false;
     if (m > 0) {
       ax_.head(m).noalias() = p.A * x_.head(n);
       Eigen::Index r = 0;
@@ -182,7 +185,10 @@ class WarmGuess {
     const Scalar aty = n > 0 ? Scalar(e1_.head(n).cwiseAbs().maxCoeff()) : Scalar(0);
     const Scalar sc = Scalar(1) + std::max({hx, gm, aty});
     Scalar res_f(0);
-    for (Eigen::Index a = 0; a < f; ++a) res_f = std::max(res_f, Scalar(abs(w_(free_(a)))));
+    for (Eigen::Index i = 0; i < n; ++i) {
+      const Scalar wi = fix_(i) == 0 ? Scalar(abs(w_(i))) : Scalar(0);
+      res_f = wi > res_f ? wi : res_f;
+    }
     if (!(res_f <= Scalar(tn::guess_stationarity) * tol_ * sc)) return false;
     // --- dual feasibility: u >= 0 on the inequalities of W (y < 0 at lower, > 0 at upper) ---
     Scalar umax(0);
@@ -221,20 +227,6 @@ class WarmGuess {
     return true;
   }
 
-  /// sum_i a[i s] b[i] with four accumulators
-  static Scalar dot_n(const Scalar* a, const Scalar* b, Eigen::Index len, Eigen::Index sa = 1) {
-    Scalar s0(0), s1(0), s2(0), s3(0);
-    Eigen::Index i = 0;
-    for (; i + 4 <= len; i += 4) {
-      s0 += a[i * sa] * b[i];
-      s1 += a[(i + 1) * sa] * b[i + 1];
-      s2 += a[(i + 2) * sa] * b[i + 2];
-      s3 += a[(i + 3) * sa] * b[i + 3];
-    }
-    for (; i < len; ++i) s0 += a[i * sa] * b[i];
-    return (s0 + s1) + (s2 + s3);
-  }
-
  private:
   /// Diagonal H on full-length vectors, masked by dm = 1 / L_ii on F and 0 on B (no gather):
   /// v = K^{-1} c with c = -g on F (H_FB = 0), e = t_W - A_WB x_B (x_ is zero on F), and
@@ -248,10 +240,62 @@ class WarmGuess {
       bw_(r) -= p.A.row(j).dot(x_.head(n).transpose());
       V_.col(r).head(n) = p.A.row(j).transpose().cwiseProduct(dm_.head(n));
     }
-    for (Eigen::Index r = 0; r < kr; ++r) {
-      const auto vr = V_.col(r).head(n);
-      for (Eigen::Index q = r; q < kr; ++q) S_(q, r) = V_.col(q).head(n).dot(vr);
-      r_(r) = vr.dot(v_.head(n)) - bw_(r);
+    gram_lower(kr, n);
+  }
+
+  /// S_(q, r) = V_q . V_r for q >= r and r_(r) = V_r . v - bw_(r), over the first len entries
+  /// of the columns of V_ (v = v_ is column kr of the product): blocks of four columns
+  /// against two, in vector accumulators (explicit SIMD through fixed-size Eigen arrays; a
+  /// plain loop would not vectorize a reduction). A block starts at a multiple of 4 (entries
+  /// above the diagonal come out too and are not read); its columns past v repeat V_r.
+  void gram_lower(Eigen::Index kr, Eigen::Index len) {
+    using Pk = Eigen::Array<Scalar, 4, 1>;
+    using Mp = Eigen::Map<const Pk, Eigen::Unaligned>;
+    const Eigen::Index ld = V_.outerStride();
+    const Eigen::Index l4 = len & ~Eigen::Index(3);
+    const Scalar* vbase = V_.data();
+    for (Eigen::Index r = 0; r < kr; r += 2) {
+      const Scalar* v0 = vbase + r * ld;
+      const bool two = r + 1 < kr;
+      const Scalar* v1 = two ? v0 + ld : v0;
+      auto col = [&](Eigen::Index q) -> const Scalar* { return q < kr ? vbase + q * ld : (q == kr ? v_.data() : v0); };
+      for (Eigen::Index q = r & ~Eigen::Index(3); q <= kr; q += 4) {
+        const Scalar* a0 = col(q);
+        const Scalar* a1 = col(q + 1);
+        const Scalar* a2 = col(q + 2);
+        const Scalar* a3 = col(q + 3);
+        Pk s0 = Pk::Zero(), s1 = Pk::Zero(), s2 = Pk::Zero(), s3 = Pk::Zero();
+        Pk t0 = Pk::Zero(), t1 = Pk::Zero(), t2 = Pk::Zero(), t3 = Pk::Zero();
+        for (Eigen::Index i = 0; i < l4; i += 4) {
+          const Pk b0 = Mp(v0 + i), b1 = Mp(v1 + i);
+          const Pk c0 = Mp(a0 + i), c1 = Mp(a1 + i), c2 = Mp(a2 + i), c3 = Mp(a3 + i);
+          s0 += c0 * b0;
+          s1 += c1 * b0;
+          s2 += c2 * b0;
+          s3 += c3 * b0;
+          t0 += c0 * b1;
+          t1 += c1 * b1;
+          t2 += c2 * b1;
+          t3 += c3 * b1;
+        }
+        Scalar d0[4] = {s0.sum(), s1.sum(), s2.sum(), s3.sum()};
+        Scalar d1[4] = {t0.sum(), t1.sum(), t2.sum(), t3.sum()};
+        const Scalar* ac[4] = {a0, a1, a2, a3};
+        for (Eigen::Index i = l4; i < len; ++i)
+          for (int c = 0; c < 4; ++c) {
+            d0[c] += ac[c][i] * v0[i];
+            d1[c] += ac[c][i] * v1[i];
+          }
+        for (Eigen::Index c = 0; c < 4 && q + c <= kr; ++c) {
+          if (q + c < kr) {
+            S_(q + c, r) = d0[c];
+            if (two) S_(q + c, r + 1) = d1[c];
+          } else {
+            r_(r) = d0[c] - bw_(r);
+            if (two) r_(r + 1) = d1[c] - bw_(r + 1);
+          }
+        }
+      }
     }
   }
 
@@ -288,40 +332,42 @@ class WarmGuess {
       for (Eigen::Index r = 0; r < kr; ++r)
         V_(a, r) = (p.A(wrow_(r), i) - Kf_.row(a).head(a).dot(V_.col(r).head(a))) / kaa;
     }
-    for (Eigen::Index r = 0; r < kr; ++r) {
-      const Scalar* vr = &V_(0, r);
-      for (Eigen::Index q = r; q < kr; ++q) S_(q, r) = dot_n(&V_(0, q), vr, f);
-      r_(r) = dot_n(vr, v_.data(), f) - bw_(r);
-    }
+    gram_lower(kr, f);
     return true;
   }
 
   /// S = C C^T in place (C in the lower triangle of S_), then y = S^{-1} r_ in r_. False
-  /// when a pivot is <= guess_pivot of its diagonal entry (a dependent row of W). Column
-  /// oriented (right-looking updates, axpys on contiguous columns): no dependency chains.
+  /// when a pivot is <= guess_pivot of its diagonal entry (a dependent row of W).
   bool schur(Eigen::Index kr) {
     using std::sqrt;
-    for (Eigen::Index r = 0; r < kr; ++r) d_(r) = S_(r, r);
-    for (Eigen::Index r = 0; r < kr; ++r) {
-      const Scalar s = S_(r, r);
-      if (!(s > Scalar(tn::guess_pivot) * d_(r))) return false;
-      const Scalar crr = sqrt(s);
-      S_(r, r) = crr;
-      const Eigen::Index len = kr - r - 1;
-      if (len == 0) break;
-      S_.col(r).segment(r + 1, len) /= crr;
-      for (Eigen::Index c = r + 1; c < kr; ++c) S_.col(c).segment(c, kr - c) -= S_(c, r) * S_.col(r).segment(c, kr - c);
+    Scalar* S = S_.data();
+    const Eigen::Index ld = S_.outerStride();
+    auto C = [S, ld](Eigen::Index i, Eigen::Index j) -> Scalar& { return S[j * ld + i]; };  // i >= j
+    Scalar* y = r_.data();
+    // left-looking (each entry one dot product, in place): kr is small (the rows of W), where
+    // scalar dot products beat the set-up of vectorized short columns
+    for (Eigen::Index j = 0; j < kr; ++j) {
+      Scalar sjj = C(j, j);
+      const Scalar dj = sjj;
+      for (Eigen::Index l = 0; l < j; ++l) sjj -= C(j, l) * C(j, l);
+      if (!(sjj > Scalar(tn::guess_pivot) * dj)) return false;
+      const Scalar cjj = sqrt(sjj);
+      C(j, j) = cjj;
+      for (Eigen::Index i = j + 1; i < kr; ++i) {
+        Scalar t = C(i, j);
+        for (Eigen::Index l = 0; l < j; ++l) t -= C(i, l) * C(j, l);
+        C(i, j) = t / cjj;
+      }
     }
-    for (Eigen::Index r = 0; r < kr; ++r) {
-      const Scalar yr = r_(r) / S_(r, r);
-      r_(r) = yr;
-      const Eigen::Index len = kr - r - 1;
-      if (len > 0) r_.segment(r + 1, len) -= yr * S_.col(r).segment(r + 1, len);
+    for (Eigen::Index i = 0; i < kr; ++i) {
+      Scalar t = y[i];
+      for (Eigen::Index l = 0; l < i; ++l) t -= C(i, l) * y[l];
+      y[i] = t / C(i, i);
     }
-    for (Eigen::Index r = kr - 1; r >= 0; --r) {
-      const Eigen::Index len = kr - r - 1;
-      const Scalar t = len > 0 ? Scalar(S_.col(r).segment(r + 1, len).dot(r_.segment(r + 1, len))) : Scalar(0);
-      r_(r) = (r_(r) - t) / S_(r, r);
+    for (Eigen::Index i = kr - 1; i >= 0; --i) {
+      Scalar t = y[i];
+      for (Eigen::Index l = i + 1; l < kr; ++l) t -= C(l, i) * y[l];
+      y[i] = t / C(i, i);
     }
     return true;
   }

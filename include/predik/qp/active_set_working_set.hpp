@@ -38,16 +38,38 @@ class GramWorkingSet {
     return false;
   }
 
-  /// w = C^{-1} g (first k entries); may alias.
+  /// w = C^{-1} g (first k entries); may alias. Short rows (the IK's working sets) in plain
+  /// loops, where the set-up of a vectorized segment costs more than its arithmetic (four
+  /// accumulators break the dependency chain of the dot product); long rows vectorized.
   void forward(const VecN& g, VecN& w) const {
-    for (Eigen::Index i = 0; i < k_; ++i) w(i) = (g(i) - row(i).dot(w.head(i))) / C_(i, i);
+    for (Eigen::Index i = 0; i < k_; ++i) {
+      const Scalar* ci = &C_(i, 0);
+      Scalar s0(0), s1(0), s2(0), s3(0);
+      if (i > kShort) {
+        s0 = Eigen::Map<const Eigen::Matrix<Scalar, Eigen::Dynamic, 1>>(ci, i).dot(w.head(i));
+      } else {
+        Eigen::Index l = 0;
+        for (; l + 4 <= i; l += 4) {
+          s0 += ci[l] * w(l);
+          s1 += ci[l + 1] * w(l + 1);
+          s2 += ci[l + 2] * w(l + 2);
+          s3 += ci[l + 3] * w(l + 3);
+        }
+        for (; l < i; ++l) s0 += ci[l] * w(l);
+      }
+      w(i) = (g(i) - ((s0 + s1) + (s2 + s3))) / ci[i];
+    }
   }
   /// r = C^{-T} w (first k entries); destroys w.
   void backward(VecN& w, VecN& r) const {
     for (Eigen::Index i = k_ - 1; i >= 0; --i) {
-      const Scalar ri = w(i) / C_(i, i);
+      const Scalar* ci = &C_(i, 0);
+      const Scalar ri = w(i) / ci[i];
       r(i) = ri;
-      w.head(i) -= ri * row(i);
+      if (i > kShort)
+        w.head(i) -= ri * Eigen::Map<const Eigen::Matrix<Scalar, Eigen::Dynamic, 1>>(ci, i);
+      else
+        for (Eigen::Index l = 0; l < i; ++l) w(l) -= ri * ci[l];
     }
   }
 
@@ -95,10 +117,7 @@ class GramWorkingSet {
   VecN lambda;  ///< multipliers u >= 0 (free on equalities), in the order of W
 
  private:
-  /// entries left of the diagonal of row i of C (contiguous)
-  Eigen::Map<const Eigen::Matrix<Scalar, Eigen::Dynamic, 1>> row(Eigen::Index i) const {
-    return Eigen::Map<const Eigen::Matrix<Scalar, Eigen::Dynamic, 1>>(&C_(i, 0), i);
-  }
+  static constexpr Eigen::Index kShort = 16;  ///< rows up to this length in plain loops
 
   MatC C_;
   Eigen::Matrix<int, N, 1> id_, side_;
