@@ -1,9 +1,14 @@
 #pragma once
-// Shared by the static-path test files: a moving 6-D target for the test chain and the settings.
+// Shared by the static-path test files: a moving 6-D target for the test chain, the settings, and the
+// runs that construct the IKs. Each IK type is compiled once for the whole test program: the runs are
+// declared here and defined in ik_static_runs.hpp, which only the file of each parameterization
+// (test_ik_static_<parameterization>.cpp) includes and instantiates.
 #include <cmath>
 
 #include "ik_test_chain.hpp"
-#include "predik/ik/ik.hpp"
+#include "predik/ik/settings.hpp"
+#include "predik/ik/task_set.hpp"
+#include "predik/trajectory/trajectory.hpp"
 
 namespace predik_test {
 
@@ -32,5 +37,22 @@ IkSettings<double, 6> settings_for() {
   s.acceleration_limit = 30.0;
   return s;
 }
+
+/// The one-task set of the static-path tests, in the slack form and slack-eliminated.
+using PoseSet = TaskSet<PoseTask<Circle>>;
+using EliminatedPoseSet = SlackEliminated<PoseSet>;
+
+/// Constructs the static-path IK of `param` on `set` (PoseSet or EliminatedPoseSet) and runs 200 steps
+/// from rest at q = 0.2; returns how many advanced. It allocates nothing when the static path does not.
+template <class Param, class Set>
+int run_static(const Chain6& chain, const Param& param, const Set& set, const IkSettings<double, 6>& s);
+
+/// Constructs (and destroys) the run-time path's Newmark IK on the same task.
+void construct_dynamic_newmark(const Chain6& chain, const Circle& c, const IkSettings<double, 6>& s);
+
+/// Runs both paths side by side for `steps` steps; returns the largest state difference.
+/// `Eliminated`: both in the slack-eliminated form (the static one by eliminate_slack(tasks(...))).
+template <bool Eliminated, class Param>
+double static_vs_dynamic(const Param& param, int steps, int& engaged);
 
 }  // namespace predik_test
