@@ -1,8 +1,8 @@
 #pragma once
 // Shared by the static-path test files: a moving 6-D target for the test chain, the settings, and the
 // runs that construct the IKs. Each IK type is compiled once for the whole test program: the runs are
-// declared here and defined in ik_static_runs.hpp, which only the file of each parameterization
-// (test_ik_static_<parameterization>.cpp) includes and instantiates.
+// declared here and defined in ik_static_runs.hpp, which only test_ik_static_one_step.cpp and
+// test_ik_static_bspline.cpp include and instantiate.
 #include <cmath>
 
 #include "ik_test_chain.hpp"

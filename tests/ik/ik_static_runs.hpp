@@ -1,7 +1,7 @@
 #pragma once
-// The definitions of the runs declared in ik_static_common.hpp. Only the file of each parameterization
-// (test_ik_static_<parameterization>.cpp) includes this header, and instantiates the runs of its
-// parameterization there, so that no IK type is compiled twice in the test program.
+// The definitions of the runs declared in ik_static_common.hpp. Only test_ik_static_one_step.cpp and
+// test_ik_static_bspline.cpp include this header and instantiate the runs there, so that no IK type is
+// compiled twice in the test program.
 #include <doctest/doctest.h>
 
 #include <algorithm>

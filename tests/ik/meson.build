@@ -38,12 +38,11 @@ test('ik_noalloc',
     override_options: ik_fast_build,
     link_with: test_main, dependencies: test_deps, cpp_args: test_args),
   suite: 'ik', timeout: 300)
-# the static path: each IK type compiled in one file only, the one of its parameterization (ik_static_common.hpp);
+# the static path: each IK type compiled in one file only (ik_static_common.hpp), the one-step maps together;
 # every file watches Eigen's allocations (EIGEN_RUNTIME_NO_MALLOC changes Eigen's inline functions)
 test('ik_static',
   executable('test_ik_static', 'test_ik_static.cpp', 'test_ik_static_equal.cpp', 'test_ik_static_tasks.cpp',
-    'test_ik_static_newmark.cpp', 'test_ik_static_euler.cpp', 'test_ik_static_explicit.cpp',
-    'test_ik_static_bspline.cpp',
+    'test_ik_static_one_step.cpp', 'test_ik_static_bspline.cpp',
     override_options: ik_fast_build,
     link_with: test_main, dependencies: test_deps, cpp_args: test_args + ['-DEIGEN_RUNTIME_NO_MALLOC']),
   suite: 'ik', timeout: 300)

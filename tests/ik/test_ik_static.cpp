@@ -2,9 +2,9 @@
 // of fixed horizon give a QP whose every size is a compile-time constant, solved by the fixed-size
 // active-set solver. It must allocate nothing at all, from construction on (global operator new is
 // counted here, for the whole program). The other files of this test program: the equality with the
-// run-time path (test_ik_static_equal.cpp), the other task kinds (test_ik_static_tasks.cpp), and one file
-// per parameterization that compiles its IKs (test_ik_static_<parameterization>.cpp; the errors are
-// checked in the Newmark one). EIGEN_RUNTIME_NO_MALLOC is set for every file of the program (meson.build).
+// run-time path (test_ik_static_equal.cpp), the other task kinds (test_ik_static_tasks.cpp), and the two
+// files that compile the IKs: test_ik_static_one_step.cpp (Newmark, Euler, explicit; also the errors) and
+// test_ik_static_bspline.cpp. EIGEN_RUNTIME_NO_MALLOC is set for every file of the program (meson.build).
 #include <doctest/doctest.h>
 
 #include <atomic>

@@ -1,6 +1,6 @@
 // The static path of PredictiveIK gives the same steps as the run-time path on
 // the same problem, for every parameterization and both slack forms (the runs:
-// ik_static_runs.hpp, compiled in test_ik_static_<parameterization>.cpp).
+// ik_static_runs.hpp, compiled in test_ik_static_one_step.cpp and test_ik_static_bspline.cpp).
 #include <doctest/doctest.h>
 
 #include "ik_static_common.hpp"

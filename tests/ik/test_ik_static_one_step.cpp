@@ -1,5 +1,7 @@
-// The Newmark IKs of the test program test_ik_static (static in both slack forms, and the run-time
-// path), compiled once here, and the errors of the static path, which take the same type.
+// The IKs of the one-step parameterizations (Newmark, Euler, explicit next step) of the test program
+// test_ik_static, static in both slack forms and on the run-time path, compiled once here, and the errors
+// of the static path, which take the Newmark type. One file for the three: their QPs have the same sizes,
+// so that they share the fixed-size solver's instantiations (most of their compile time).
 #include <doctest/doctest.h>
 
 #include <stdexcept>
@@ -14,6 +16,10 @@ template int run_static(const Chain6&, const NewmarkBeta<>&, const PoseSet&, con
 template int run_static(const Chain6&, const NewmarkBeta<>&, const EliminatedPoseSet&, const IkSettings<double, 6>&);
 template double static_vs_dynamic<false>(const NewmarkBeta<>&, int, int&);
 template double static_vs_dynamic<true>(const NewmarkBeta<>&, int, int&);
+template int run_static(const Chain6&, const Euler<>&, const PoseSet&, const IkSettings<double, 6>&);
+template double static_vs_dynamic<false>(const Euler<>&, int, int&);
+template double static_vs_dynamic<true>(const Euler<>&, int, int&);
+template double static_vs_dynamic<false>(const ExplicitNextStep<>&, int, int&);
 
 void construct_dynamic_newmark(const Chain6& chain, const Circle& c, const IkSettings<double, 6>& s) {
   PredictiveIK<Chain6, NewmarkBeta<>, ActiveSetSolver<double>> dyn(chain, NewmarkBeta<>(0.005, 0.5, 11.0 / 12.0),
