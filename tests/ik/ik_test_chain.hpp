@@ -2,6 +2,7 @@
 // Shared by the ik test TUs: a 6-DoF spatial chain with a tool frame, and helpers.
 #include <Eigen/Geometry>
 #include <random>
+#include <stdexcept>
 #include <string>
 
 #include "predik/ik/task.hpp"
@@ -47,6 +48,17 @@ Transform<double> placement_at(const Model& model, const Eigen::VectorXd& q, con
   typename Model::Data d(model);
   forward_kinematics(model, d, typename Model::Vector(q));
   return frame_placement(model, d, model.frame_index(frame));
+}
+
+/// The message of the std::invalid_argument that f() throws, or "" when it throws none.
+template <class F>
+std::string invalid_argument_message(F&& f) {
+  try {
+    f();
+  } catch (const std::invalid_argument& e) {
+    return e.what();
+  }
+  return "";
 }
 
 }  // namespace predik_test

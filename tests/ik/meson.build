@@ -42,13 +42,13 @@ test('ik_noalloc',
 # every file watches Eigen's allocations (EIGEN_RUNTIME_NO_MALLOC changes Eigen's inline functions)
 test('ik_static',
   executable('test_ik_static', 'test_ik_static.cpp', 'test_ik_static_equal.cpp', 'test_ik_static_tasks.cpp',
-    'test_ik_static_one_step.cpp', 'test_ik_static_bspline.cpp',
+    'test_ik_static_one_step.cpp', 'test_ik_static_bspline.cpp', 'alloc_counter.cpp',
     override_options: ik_fast_build,
     link_with: test_main, dependencies: test_deps, cpp_args: test_args + ['-DEIGEN_RUNTIME_NO_MALLOC']),
   suite: 'ik', timeout: 300)
-# its own executable: it replaces the global operator new to count allocations
+# its own executable: it counts the program's allocations (alloc_counter.cpp replaces the global operator new)
 test('ik_static_limits',
-  executable('test_ik_static_limits', 'test_ik_static_limits.cpp',
+  executable('test_ik_static_limits', 'test_ik_static_limits.cpp', 'alloc_counter.cpp',
     override_options: ik_fast_build,
     link_with: test_main, dependencies: test_deps, cpp_args: test_args),
   suite: 'ik', timeout: 300)

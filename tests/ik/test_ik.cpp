@@ -171,23 +171,17 @@ TEST_CASE("setup errors throw and name the culprit") {
   const Transform<double> target = Transform<double>::Identity();
   using IK = PredictiveIK<Chain6, NewmarkBeta<>, Solver>;
   const NewmarkBeta<> nb(0.005, 0.5, 0.9);
-  auto message_of = [](auto&& f) {
-    try {
-      f();
-    } catch (const std::invalid_argument& e) {
-      return std::string(e.what());
-    }
-    return std::string();
-  };
-  CHECK(message_of([&] { IK(chain, nb, {Task<double>("nope", TaskKind::pose, fixed_target(target))}); }).find("nope") !=
-        std::string::npos);
-  CHECK(message_of([&] { IK(chain, nb, {}); }).find("no task") != std::string::npos);
+  CHECK(invalid_argument_message([&] {
+          IK(chain, nb, {Task<double>("nope", TaskKind::pose, fixed_target(target))});
+        }).find("nope") != std::string::npos);
+  CHECK(invalid_argument_message([&] { IK(chain, nb, {}); }).find("no task") != std::string::npos);
   IK::Settings s;
   s.velocity_weight = Eigen::VectorXd::Ones(3);
-  CHECK(message_of([&] {
+  CHECK(invalid_argument_message([&] {
           IK(chain, nb, {Task<double>("tool", TaskKind::pose, fixed_target(target))}, s);
         }).find("velocity_weight") != std::string::npos);
-  CHECK(message_of([&] { IK(chain, nb, {Task<double>("tool", TaskKind::pose, nullptr)}); }).find("reference") !=
-        std::string::npos);
+  CHECK(invalid_argument_message([&] {
+          IK(chain, nb, {Task<double>("tool", TaskKind::pose, nullptr)});
+        }).find("reference") != std::string::npos);
   CHECK_THROWS_AS(TaskAxes::linear("xw"), std::invalid_argument);
 }

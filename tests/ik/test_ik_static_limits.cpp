@@ -8,35 +8,17 @@
 #include <doctest/doctest.h>
 
 #include <algorithm>
-#include <atomic>
 #include <bit>
 #include <cmath>
-#include <cstdlib>
 #include <limits>
-#include <new>
 #include <string>
 #include <type_traits>
 #include <utility>
 
+#include "alloc_counter.hpp"
 #include "ik_static_common.hpp"
 #include "predik/ik/ik.hpp"
 #include "predik/trajectory/trajectory.hpp"
-
-namespace {
-std::atomic<long> g_allocations{0};
-bool g_counting = false;
-}  // namespace
-
-void* operator new(std::size_t size) {
-  if (g_counting) ++g_allocations;
-  if (void* p = std::malloc(size ? size : 1)) return p;
-  throw std::bad_alloc();
-}
-void* operator new[](std::size_t size) { return operator new(size); }
-void operator delete(void* p) noexcept { std::free(p); }
-void operator delete[](void* p) noexcept { std::free(p); }
-void operator delete(void* p, std::size_t) noexcept { std::free(p); }
-void operator delete[](void* p, std::size_t) noexcept { std::free(p); }
 
 using namespace predik;
 using namespace predik_test;
@@ -147,30 +129,25 @@ TEST_CASE("static path with limit kinds: no allocation at all, from construction
   const Eigen::Matrix<double, 6, 1> q0 = Eigen::Matrix<double, 6, 1>::Constant(0.2);
   auto run = [&](auto param, auto make) {
     const auto s = settings_for<decltype(param)>();
-    g_allocations = 0;
-    g_counting = true;
-    Eigen::internal::set_is_malloc_allowed(false);
     int optimal = 0;
-    {
-      PredictiveIK ik(chain, param, make(), s);
-      static_assert(decltype(ik)::kStatic);
-      ik.reset(0.0, q0);
-      for (int k = 0; k < 200; ++k) optimal += ik.step().advanced ? 1 : 0;
-    }
-    Eigen::internal::set_is_malloc_allowed(true);
-    g_counting = false;
+    const long allocations = allocation_counter().during([&] {
+      Eigen::internal::set_is_malloc_allowed(false);
+      {
+        PredictiveIK ik(chain, param, make(), s);
+        static_assert(decltype(ik)::kStatic);
+        ik.reset(0.0, q0);
+        for (int k = 0; k < 200; ++k) optimal += ik.step().advanced ? 1 : 0;
+      }
+      Eigen::internal::set_is_malloc_allowed(true);
+    });
     CHECK(optimal == 200);
-    CHECK(g_allocations.load() == 0);
+    CHECK(allocations == 0);
   };
   run(CubicBSpline<5, 8>(0.005, 0.02), [&] { return limit_kinds<kVelAcc>(set); });
   run(CubicBSpline<5, 8>(0.005, 0.02), [&] { return eliminate_slack(limit_kinds<kVelAcc>(set)); });
   run(NewmarkBeta<>(0.005, 0.5, 11.0 / 12.0), [&] { return limit_kinds<kVelAcc>(set); });
   // the counter works
-  g_allocations = 0;
-  g_counting = true;
-  { std::string s(100, 'x'); }
-  g_counting = false;
-  CHECK(g_allocations.load() > 0);
+  CHECK(allocation_counter().during([] { std::string s(100, 'x'); }) > 0);
 }
 
 TEST_CASE("static path with limit kinds: a finite limit of an excluded kind is refused by name") {
@@ -178,22 +155,14 @@ TEST_CASE("static path with limit kinds: a finite limit of an excluded kind is r
   const Circle c = circle(chain);
   auto set = tasks(PoseTask{.frame = "tool", .reference = c});
   const CubicBSpline<5, 8> bs(0.005, 0.02);
-  auto message_of = [](auto&& f) {
-    try {
-      f();
-    } catch (const std::invalid_argument& e) {
-      return std::string(e.what());
-    }
-    return std::string();
-  };
   // settings_for limits velocities and accelerations
-  CHECK(message_of([&] {
+  CHECK(invalid_argument_message([&] {
           PredictiveIK(chain, bs, limit_kinds<limit::velocity>(set), settings_for<CubicBSpline<5, 8>>());
         }).find("finite acceleration limit") != std::string::npos);
-  CHECK(message_of([&] {
+  CHECK(invalid_argument_message([&] {
           PredictiveIK(chain, bs, limit_kinds<limit::acceleration>(set), settings_for<CubicBSpline<5, 8>>());
         }).find("finite velocity limit") != std::string::npos);
-  CHECK(message_of([&] {
+  CHECK(invalid_argument_message([&] {
           PredictiveIK(chain, NewmarkBeta<>(0.005, 0.5, 0.9), limit_kinds<kVelAcc>(set),
                        {.position_lower = -1.0, .position_upper = 1.0});
         }).find("finite position limit") != std::string::npos);

@@ -32,27 +32,20 @@ using namespace predik_test;
 TEST_CASE("static path: errors name the task and the setting") {
   const Chain6 chain = make_chain6();
   const Circle c = circle(chain);
-  auto message_of = [](auto&& f) {
-    try {
-      f();
-    } catch (const std::invalid_argument& e) {
-      return std::string(e.what());
-    }
-    return std::string();
-  };
   const NewmarkBeta<> nb(0.005, 0.5, 0.9);
-  CHECK(message_of([&] { PredictiveIK(chain, nb, tasks(PoseTask{.frame = "nope", .reference = c})); }).find("nope") !=
-        std::string::npos);
-  CHECK(message_of([&] {
+  CHECK(invalid_argument_message([&] {
+          PredictiveIK(chain, nb, tasks(PoseTask{.frame = "nope", .reference = c}));
+        }).find("nope") != std::string::npos);
+  CHECK(invalid_argument_message([&] {
           PredictiveIK(chain, nb, tasks(PoseTask{.frame = "tool", .reference = c, .gain = -1}));
         }).find("task 0 (frame 'tool'): gain") != std::string::npos);
-  CHECK(message_of([&] {
+  CHECK(invalid_argument_message([&] {
           PredictiveIK(chain, nb, tasks(PoseTask{.frame = "tool", .reference = c}), {.velocity_weight = -1.0});
         }).find("velocity_weight") != std::string::npos);
-  CHECK(message_of([&] {
+  CHECK(invalid_argument_message([&] {
           PredictiveIK(chain, nb, tasks(PoseTask{.frame = "tool", .reference = c}), {.eliminate_slack = true});
         }).find("eliminate_slack(tasks(...))") != std::string::npos);
-  CHECK(message_of([&] {
+  CHECK(invalid_argument_message([&] {
           PredictiveIK(chain, nb, tasks(PoseTask{.frame = "tool", .reference = c}),
                        {.jerk_limit = Eigen::VectorXd::Ones(4)});
         }).find("jerk_limit has 4 entries") != std::string::npos);
