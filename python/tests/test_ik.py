@@ -94,9 +94,10 @@ def test_planar_experiment_reproduces_the_tool_csv(planar_csv, method):
         # t, q, dq, ddq: every printed digit
         assert a[0] == b[0] and a[3:] == b[3:], f"row {k}: {mine} vs {theirs}"
         # e = r(t) - p(q), a small difference of positions of about 1 m: the tree and the chain round the
-        # tip position differently (a few 1e-16 m), which shows in the last printed digits of e
+        # tip position differently (a few 1e-16 m), which can move the last printed digit of e (1e-12) by
+        # one unit; the 0.5e-12 margin covers the binary rounding of that decimal difference
         for x, y in zip(a[1:3], b[1:3]):
-            assert abs(float(x) - float(y)) <= 1e-12, f"row {k}: e {x} vs {y}"
+            assert abs(float(x) - float(y)) <= 1.5e-12, f"row {k}: e {x} vs {y}"
 
 
 def test_step_returns_the_status_and_the_state():
