@@ -394,7 +394,7 @@ class GramDualMethod {
     // plain axpys for small n (the IK's one-step QPs), where a vectorized segment's set-up
     // dominates; vectorized otherwise
     auto axpy = [this, x, n](Scalar lam, const Scalar* v) {
-      if (n > 32)
+      if (n > active_set_tuning::short_axpy)
         x_.head(n) += lam * cmap(v);
       else
         for (Eigen::Index i = 0; i < n; ++i) x[i] += lam * v[i];

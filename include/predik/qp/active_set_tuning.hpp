@@ -56,4 +56,11 @@ inline constexpr double guess_stationarity = 0.1;
 /// Multipliers of the guessed inequalities must have the right sign to guess_sign * (1 + |y|).
 inline constexpr double guess_sign = 1e-13;
 
+// --- kernel lengths ------------------------------------------------------------------------
+/// Rows of the Gram factor up to this length are solved in plain loops (the IK's working sets),
+/// longer ones vectorized: below it a vectorized segment's set-up costs more than its arithmetic.
+inline constexpr int short_row = 16;
+/// x = x0 + sum lambda_j H^{-1} n_j in plain axpys up to this n, vectorized beyond.
+inline constexpr int short_axpy = 32;
+
 }  // namespace predik::active_set_tuning

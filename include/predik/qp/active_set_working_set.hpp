@@ -9,6 +9,8 @@
 #include <Eigen/Core>
 #include <cmath>
 
+#include "predik/qp/active_set_tuning.hpp"
+
 namespace predik::detail {
 
 template <class Scalar, int N>
@@ -117,7 +119,7 @@ class GramWorkingSet {
   VecN lambda;  ///< multipliers u >= 0 (free on equalities), in the order of W
 
  private:
-  static constexpr Eigen::Index kShort = 16;  ///< rows up to this length in plain loops
+  static constexpr Eigen::Index kShort = active_set_tuning::short_row;  ///< rows up to this length in plain loops
 
   MatC C_;
   Eigen::Matrix<int, N, 1> id_, side_;
