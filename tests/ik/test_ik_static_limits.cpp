@@ -146,8 +146,11 @@ TEST_CASE("static path with limit kinds: no allocation at all, from construction
   run(CubicBSpline<5, 8>(0.005, 0.02), [&] { return limit_kinds<kVelAcc>(set); });
   run(CubicBSpline<5, 8>(0.005, 0.02), [&] { return eliminate_slack(limit_kinds<kVelAcc>(set)); });
   run(NewmarkBeta<>(0.005, 0.5, 11.0 / 12.0), [&] { return limit_kinds<kVelAcc>(set); });
-  // the counter works
-  CHECK(allocation_counter().during([] { std::string s(100, 'x'); }) > 0);
+  // the counter works (the pointer goes through a volatile, so the compiler cannot drop the new/delete pair)
+  CHECK(allocation_counter().during([] {
+    int* volatile p = new int[100];
+    delete[] p;
+  }) > 0);
 }
 
 TEST_CASE("static path with limit kinds: a finite limit of an excluded kind is refused by name") {
