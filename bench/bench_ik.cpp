@@ -72,18 +72,16 @@ void planar_static_bspline(benchmark::State& state) {
   const PlanarCircle c{p4::Reference(p4::tip_position(chain, p4::initial_q()))};
   auto set =
       tasks(PositionTask<PlanarCircle, axes::xy>{.frame = "tip", .reference = c, .gain = o.K, .weight = o.lambda});
-  auto make = [&] {
+  auto task_container = [&] {
     if constexpr (Kinds == limit::all)
-      return PredictiveIK(chain, CubicBSpline<5, 8>(0.005, 0.02), set,
-                          {.velocity_weight = o.w_vel, .acceleration_weight = o.w_acc});
+      return set;
     else if constexpr (Eliminated)
-      return PredictiveIK(chain, CubicBSpline<5, 8>(0.005, 0.02), eliminate_slack(limit_kinds<Kinds>(set)),
-                          {.velocity_weight = o.w_vel, .acceleration_weight = o.w_acc});
+      return eliminate_slack(limit_kinds<Kinds>(set));
     else
-      return PredictiveIK(chain, CubicBSpline<5, 8>(0.005, 0.02), limit_kinds<Kinds>(set),
-                          {.velocity_weight = o.w_vel, .acceleration_weight = o.w_acc});
+      return limit_kinds<Kinds>(set);
   };
-  auto ik = make();
+  PredictiveIK ik(chain, CubicBSpline<5, 8>(0.005, 0.02), task_container(),
+                  {.velocity_weight = o.w_vel, .acceleration_weight = o.w_acc});
   ik.solver().settings().tolerance = o.solver_tolerance;
   ik.reset(0.0, p4::initial_q());
   int k = 0;
