@@ -28,7 +28,7 @@ struct HessianFactor {
 
   MatL L;                   ///< lower triangle (only the diagonal when `diag`)
   MatNN Hc;                 ///< the H of the factor (for the bitwise reuse test)
-  VecN dinv;                ///< 1 / L_ii when `diag`
+  VecN dinv;                ///< 1 / L_ii
   bool diag = false;        ///< H diagonal
   bool declared = false;    ///< the factor is of an H declared diagonal (only its diagonal read)
   bool valid = false;       ///< a factor is stored
@@ -90,7 +90,7 @@ struct HessianFactor {
     valid = true;
     ++stamp;
     if (diag)
-      for (Eigen::Index i = 0; i < nh; ++i) dinv(i) = Scalar(1) / L(i, i);
+      for (Eigen::Index i = 0; i < nh; ++i) dinv(i) = Scalar(1) / L(i, i);  // (the dense case sets it as it goes)
     Scalar lmin = std::numeric_limits<Scalar>::infinity(), lmax(0);
     for (Eigen::Index i = 0; i < nh; ++i) {
       lmin = std::min(lmin, Scalar(L(i, i)));
@@ -144,7 +144,11 @@ struct HessianFactor {
       if (!(s > min_pivot)) return false;
       const Scalar ljj = std::sqrt(s);
       L(j, j) = ljj;
-      for (Eigen::Index i = j + 1; i < nh; ++i) L(i, j) = (H(i, j) - L.row(i).head(j).dot(L.row(j).head(j))) / ljj;
+      // one division per column: the next columns wait on this one, and a product is several
+      // times shorter than a division on that path
+      const Scalar inv = Scalar(1) / ljj;
+      dinv(j) = inv;
+      for (Eigen::Index i = j + 1; i < nh; ++i) L(i, j) = (H(i, j) - L.row(i).head(j).dot(L.row(j).head(j))) * inv;
     }
     return true;
   }

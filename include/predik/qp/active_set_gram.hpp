@@ -43,6 +43,7 @@ class GramDualMethod {
     ws_.reserve(n);
     Hinv_.resize(n, n);
     hinv_.resize(n);
+    linv_.resize(n);
     Wc_.resize(n, m);
     wok_.resize(m);
     x0_.resize(n);
@@ -82,10 +83,10 @@ class GramDualMethod {
       for (Eigen::Index i = 0; i < n; ++i) {
         Scalar t = p.g(i);
         for (Eigen::Index l = 0; l < i; ++l) t -= L(i, l) * w_(l);
-        w_(i) = t / L(i, i);
+        w_(i) = t * linv_(i);
       }
       for (Eigen::Index i = n - 1; i >= 0; --i) {
-        const Scalar xi = w_(i) / L(i, i);
+        const Scalar xi = w_(i) * linv_(i);
         x0_(i) = -xi;
         for (Eigen::Index l = 0; l < i; ++l) w_(l) -= xi * L(i, l);
       }
@@ -255,10 +256,10 @@ class GramDualMethod {
       for (Eigen::Index i = 0; i < n; ++i) {
         Scalar t = t_(i);
         for (Eigen::Index l = 0; l < i; ++l) t -= L(i, l) * w_(l);
-        w_(i) = t / L(i, i);
+        w_(i) = t * linv_(i);
       }
       for (Eigen::Index i = n - 1; i >= 0; --i) {
-        const Scalar xi = w_(i) / L(i, i);
+        const Scalar xi = w_(i) * linv_(i);
         x_(i) = xi;
         for (Eigen::Index l = 0; l < i; ++l) w_(l) -= xi * L(i, l);
       }
@@ -303,13 +304,15 @@ class GramDualMethod {
       for (Eigen::Index i = 0; i < n; ++i) hinv_(i) = Scalar(1) / (L(i, i) * L(i, i));
       return;
     }
-    // Hinv_ first holds K = L^{-1} in its lower triangle (column by column) ...
+    // Hinv_ first holds K = L^{-1} in its lower triangle (column by column; the reciprocals of
+    // L's diagonal once, since each column is a chain of dependent steps) ...
+    for (Eigen::Index i = 0; i < n; ++i) linv_(i) = Scalar(1) / L(i, i);
     for (Eigen::Index j = 0; j < n; ++j) {
-      Hinv_(j, j) = Scalar(1) / L(j, j);
+      Hinv_(j, j) = linv_(j);
       for (Eigen::Index i = j + 1; i < n; ++i) {
         Scalar t(0);
         for (Eigen::Index l = j; l < i; ++l) t -= L(i, l) * Hinv_(l, j);
-        Hinv_(i, j) = t / L(i, i);
+        Hinv_(i, j) = t * linv_(i);
       }
     }
     // ... then H^{-1} = K^T K: (a, b) for a <= b is sum over i >= b of K_ia K_ib, written to
@@ -487,7 +490,7 @@ class GramDualMethod {
 
   GramWorkingSet<Scalar, N> ws_;
   MatNN Hinv_;
-  VecN hinv_, x0_, x_, g_, w_, r_, t_;
+  VecN hinv_, linv_, x0_, x_, g_, w_, r_, t_;  // linv_ = 1 / L_ii (dense H)
   MatW Wc_;
   Eigen::Matrix<bool, M, 1> wok_;
   VecM Ax_;

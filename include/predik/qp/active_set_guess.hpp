@@ -41,6 +41,9 @@ class WarmGuess {
     e1_.resize(nn);
     dx_.resize(nn);
     w_.resize(nn);
+    kinv_.resize(nn);
+    sd_.resize(nn);
+    sinv_.resize(nn);
     act_side_.resize(nn);
     fix_.resize(nn);
     free_.resize(nn);
@@ -118,8 +121,8 @@ class WarmGuess {
       ++kr;
     }
     if (hf.diag) {
-      solve_diagonal(p, hf, kr);
-    } else if (!solve_dense(p, f, nb, kr)) {
+      solve_diagonal(p, hf, nb, kr);
+    } else if (!solve_dense(p, hf, f, nb, kr)) {
       return false;
     }
     if (!schur(kr)) return false;
@@ -134,10 +137,12 @@ class WarmGuess {
         const Scalar yr = r_(r);
         for (Eigen::Index a = 0; a < f; ++a) z_(a) -= V_(a, r) * yr;
       }
+      const MatL& K = k_is_l_ ? hf.L : Kf_;
+      const VecN& kinv = k_is_l_ ? hf.dinv : kinv_;
       for (Eigen::Index a = f - 1; a >= 0; --a) {
         Scalar t = z_(a);
-        for (Eigen::Index b = a + 1; b < f; ++b) t -= Kf_(b, a) * z_(b);
-        z_(a) = t / Kf_(a, a);
+        for (Eigen::Index b = a + 1; b < f; ++b) t -= K(b, a) * z_(b);
+        z_(a) = t * kinv(a);
         x_(free_(a)) = z_(a);
       }
     }
@@ -231,13 +236,13 @@ class WarmGuess {
   /// Diagonal H on full-length vectors, masked by dm = 1 / L_ii on F and 0 on B (no gather):
   /// v = K^{-1} c with c = -g on F (H_FB = 0), e = t_W - A_WB x_B (x_ is zero on F), and
   /// V = K^{-1} A_WF^T (column r of V_ for row r of W, zero on B).
-  void solve_diagonal(const Problem& p, const HessianFactor<Scalar, N>& hf, Eigen::Index kr) {
+  void solve_diagonal(const Problem& p, const HessianFactor<Scalar, N>& hf, Eigen::Index nb, Eigen::Index kr) {
     const Eigen::Index n = n_;
     for (Eigen::Index i = 0; i < n; ++i) dm_(i) = fix_(i) == 0 ? hf.dinv(i) : Scalar(0);
     v_.head(n) = -p.g.cwiseProduct(dm_.head(n));
     for (Eigen::Index r = 0; r < kr; ++r) {
       const Eigen::Index j = wrow_(r);
-      bw_(r) -= p.A.row(j).dot(x_.head(n).transpose());
+      if (nb > 0) bw_(r) -= p.A.row(j).dot(x_.head(n).transpose());  // x_ is zero when no variable is fixed
       V_.col(r).head(n) = p.A.row(j).transpose().cwiseProduct(dm_.head(n));
     }
     gram_lower(kr, n);
@@ -301,8 +306,11 @@ class WarmGuess {
 
   /// Dense H over the gathered free variables: c = -(g_F + H_FB x_B), e = t_W - A_WB x_B,
   /// H_FF = K K^T (Cholesky), v = K^{-1} c, V = K^{-1} A_WF^T, S = V^T V. False when H_FF
-  /// has a non-positive pivot.
-  bool solve_dense(const Problem& p, Eigen::Index f, Eigen::Index nb, Eigen::Index kr) {
+  /// has a non-positive pivot. With no variable fixed (F is every variable, in order) and H
+  /// positive definite, K is the solver's factor L of H itself (the same arithmetic), not
+  /// computed again.
+  bool solve_dense(const Problem& p, const HessianFactor<Scalar, N>& hf, Eigen::Index f, Eigen::Index nb,
+                   Eigen::Index kr) {
     using std::sqrt;
     for (Eigen::Index a = 0; a < f; ++a) {
       const Eigen::Index i = free_(a);
@@ -316,58 +324,75 @@ class WarmGuess {
       for (Eigen::Index b = 0; b < nb; ++b) t -= p.A(j, fixed_(b)) * x_(fixed_(b));
       bw_(r) = t;
     }
-    for (Eigen::Index b = 0; b < f; ++b) {
-      const Eigen::Index ib = free_(b);
-      Scalar s = p.H(ib, ib) - Kf_.row(b).head(b).squaredNorm();
-      if (!(s > Scalar(0))) return false;
-      const Scalar kbb = sqrt(s);
-      Kf_(b, b) = kbb;
-      for (Eigen::Index a = b + 1; a < f; ++a)
-        Kf_(a, b) = (p.H(free_(a), ib) - Kf_.row(a).head(b).dot(Kf_.row(b).head(b))) / kbb;
+    if (nb == 0 && hf.valid && !hf.diag && hf.rho == Scalar(0) && hf.n == f) {
+      k_is_l_ = true;
+    } else {
+      k_is_l_ = false;
+      for (Eigen::Index b = 0; b < f; ++b) {
+        const Eigen::Index ib = free_(b);
+        Scalar s = p.H(ib, ib) - Kf_.row(b).head(b).squaredNorm();
+        if (!(s > Scalar(0))) return false;
+        const Scalar kbb = sqrt(s);
+        const Scalar inv = Scalar(1) / kbb;
+        Kf_(b, b) = kbb;
+        kinv_(b) = inv;
+        for (Eigen::Index a = b + 1; a < f; ++a)
+          Kf_(a, b) = (p.H(free_(a), ib) - Kf_.row(a).head(b).dot(Kf_.row(b).head(b))) * inv;
+      }
     }
+    const MatL& K = k_is_l_ ? hf.L : Kf_;
+    const VecN& kinv = k_is_l_ ? hf.dinv : kinv_;
     for (Eigen::Index a = 0; a < f; ++a) {
       const Eigen::Index i = free_(a);
-      const Scalar kaa = Kf_(a, a);
-      v_(a) = (d_(a) - Kf_.row(a).head(a).dot(v_.head(a))) / kaa;
+      const Scalar ka = kinv(a);
+      v_(a) = (d_(a) - K.row(a).head(a).dot(v_.head(a))) * ka;
       for (Eigen::Index r = 0; r < kr; ++r)
-        V_(a, r) = (p.A(wrow_(r), i) - Kf_.row(a).head(a).dot(V_.col(r).head(a))) / kaa;
+        V_(a, r) = (p.A(wrow_(r), i) - K.row(a).head(a).dot(V_.col(r).head(a))) * ka;
     }
     gram_lower(kr, f);
     return true;
   }
 
-  /// S = C C^T in place (C in the lower triangle of S_), then y = S^{-1} r_ in r_. False
-  /// when a pivot is <= guess_pivot of its diagonal entry (a dependent row of W).
+  /// S = C D C^T in place (unit lower C below the diagonal of S_, D on it), then y = S^{-1} r_ in
+  /// r_. False when a pivot is <= guess_pivot of its diagonal entry (a dependent row of W).
   bool schur(Eigen::Index kr) {
-    using std::sqrt;
     Scalar* S = S_.data();
     const Eigen::Index ld = S_.outerStride();
     auto C = [S, ld](Eigen::Index i, Eigen::Index j) -> Scalar& { return S[j * ld + i]; };  // i >= j
     Scalar* y = r_.data();
+    Scalar* cd = e1_.data();  // row j of C times D (e1_ is free until the stationarity check)
     // left-looking (each entry one dot product, in place): kr is small (the rows of W), where
-    // scalar dot products beat the set-up of vectorized short columns
+    // scalar dot products beat the set-up of vectorized short columns. LDL^T rather than
+    // Cholesky: each column waits on the one before, and one division is shorter than a
+    // square root and a division.
     for (Eigen::Index j = 0; j < kr; ++j) {
-      Scalar sjj = C(j, j);
-      const Scalar dj = sjj;
-      for (Eigen::Index l = 0; l < j; ++l) sjj -= C(j, l) * C(j, l);
-      if (!(sjj > Scalar(tn::guess_pivot) * dj)) return false;
-      const Scalar cjj = sqrt(sjj);
-      C(j, j) = cjj;
+      Scalar djj = C(j, j);
+      const Scalar dj = djj;
+      for (Eigen::Index l = 0; l < j; ++l) {
+        cd[l] = C(j, l) * sd_(l);
+        djj -= C(j, l) * cd[l];
+      }
+      if (!(djj > Scalar(tn::guess_pivot) * dj)) return false;
+      const Scalar inv = Scalar(1) / djj;
+      C(j, j) = djj;
+      sd_(j) = djj;
+      sinv_(j) = inv;
       for (Eigen::Index i = j + 1; i < kr; ++i) {
         Scalar t = C(i, j);
-        for (Eigen::Index l = 0; l < j; ++l) t -= C(i, l) * C(j, l);
-        C(i, j) = t / cjj;
+        for (Eigen::Index l = 0; l < j; ++l) t -= C(i, l) * cd[l];
+        C(i, j) = t * inv;
       }
     }
     for (Eigen::Index i = 0; i < kr; ++i) {
       Scalar t = y[i];
       for (Eigen::Index l = 0; l < i; ++l) t -= C(i, l) * y[l];
-      y[i] = t / C(i, i);
+      y[i] = t;
     }
+    for (Eigen::Index i = 0; i < kr; ++i) y[i] *= sinv_(i);
     for (Eigen::Index i = kr - 1; i >= 0; --i) {
       Scalar t = y[i];
       for (Eigen::Index l = i + 1; l < kr; ++l) t -= C(l, i) * y[l];
-      y[i] = t / C(i, i);
+      y[i] = t;
     }
     return true;
   }
@@ -385,6 +410,9 @@ class WarmGuess {
   // V = K^{-1} A_WF^T, Schur complement factor
   Eigen::Matrix<int, N, 1> act_side_, fix_, free_, fixed_, wrow_;
   MatL Kf_;
+  VecN kinv_;            // 1 / diagonal of Kf_
+  VecN sd_, sinv_;       // D of the Schur complement's factor C D C^T, and 1 / D
+  bool k_is_l_ = false;  // the factor of H_FF is the solver's L (no variable fixed), not Kf_
   MatNN V_, S_;
 };
 

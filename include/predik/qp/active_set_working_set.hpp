@@ -21,6 +21,7 @@ class GramWorkingSet {
 
   void reserve(Eigen::Index n) {
     C_.resize(n, n);
+    cinv_.resize(n);
     id_.resize(n);
     side_.resize(n);
     eq_.resize(n);
@@ -59,14 +60,14 @@ class GramWorkingSet {
         }
         for (; l < i; ++l) s0 += ci[l] * w(l);
       }
-      w(i) = (g(i) - ((s0 + s1) + (s2 + s3))) / ci[i];
+      w(i) = (g(i) - ((s0 + s1) + (s2 + s3))) * cinv_(i);
     }
   }
   /// r = C^{-T} w (first k entries); destroys w.
   void backward(VecN& w, VecN& r) const {
     for (Eigen::Index i = k_ - 1; i >= 0; --i) {
       const Scalar* ci = &C_(i, 0);
-      const Scalar ri = w(i) / ci[i];
+      const Scalar ri = w(i) * cinv_(i);
       r(i) = ri;
       if (i > kShort)
         w.head(i) -= ri * Eigen::Map<const Eigen::Matrix<Scalar, Eigen::Dynamic, 1>>(ci, i);
@@ -81,6 +82,7 @@ class GramWorkingSet {
     Scalar* ck = &C_(k, 0);
     for (Eigen::Index l = 0; l < k; ++l) ck[l] = w(l);
     C_(k, k) = std::sqrt(delta);
+    cinv_(k) = Scalar(1) / C_(k, k);
     id_(k) = c;
     side_(k) = side;
     eq_(k) = eq;
@@ -113,6 +115,7 @@ class GramWorkingSet {
         C_(r, q + 1) = -sn * t1 + cs * t2;
       }
     }
+    for (Eigen::Index r = j; r + 1 < k; ++r) cinv_(r) = Scalar(1) / C_(r, r);
     k_ = k - 1;
   }
 
@@ -122,6 +125,8 @@ class GramWorkingSet {
   static constexpr Eigen::Index kShort = active_set_tuning::short_row;  ///< rows up to this length in plain loops
 
   MatC C_;
+  VecN cinv_;  ///< 1 / C_ii: the triangular solves are chains of dependent steps, where a product is
+               ///< several times shorter than a division
   Eigen::Matrix<int, N, 1> id_, side_;
   Eigen::Matrix<bool, N, 1> eq_;
   Eigen::Index k_ = 0;
