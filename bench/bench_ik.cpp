@@ -11,6 +11,7 @@
 #include "predik/ik/ik.hpp"
 #include "predik/multibody/serial_chain.hpp"
 #include "predik/qp/active_set.hpp"
+#include "predik/spatial/sincos.hpp"
 #include "predik/trajectory/trajectory.hpp"
 #if defined(PREDIK_HAS_URDFDOM) && __has_include("predik/multibody/urdf.hpp")
 #include "predik/multibody/urdf.hpp"
@@ -24,9 +25,10 @@ namespace {
 
 // ---- planar arm ----------------------------------------------------------
 template <class Param>
-void planar_step(benchmark::State& state, p4::Method method, Param param) {
+void planar_step(benchmark::State& state, p4::Method method, Param param, bool eliminate = false) {
   const p4::Chain chain = p4::make_chain();
   p4::Options o;
+  o.eliminate_slack = eliminate;
   auto ik =
       p4::make_ik(method, chain, param, o,
                   method == p4::Method::explicit_step ? JacobianPrediction::frozen : JacobianPrediction::second_order);
@@ -50,6 +52,9 @@ void BM_planar_newmark(benchmark::State& s) {
   planar_step(s, p4::Method::newmark, NewmarkBeta<>(0.005, 0.5, 11.0 / 12.0));
 }
 void BM_planar_bspline(benchmark::State& s) { planar_step(s, p4::Method::bspline, CubicBSpline<5, 8>(0.005, 0.02)); }
+void BM_planar_bspline_eliminated(benchmark::State& s) {
+  planar_step(s, p4::Method::bspline, CubicBSpline<5, 8>(0.005, 0.02), true);
+}
 /// The planar task as a callable type of its own (for the static path).
 struct PlanarCircle {
   p4::Reference ref;
@@ -102,6 +107,7 @@ BENCHMARK(BM_planar_standard);
 BENCHMARK(BM_planar_explicit);
 BENCHMARK(BM_planar_newmark);
 BENCHMARK(BM_planar_bspline);
+BENCHMARK(BM_planar_bspline_eliminated);
 void BM_planar_static_bspline(benchmark::State& s) { planar_static_bspline(s); }
 void BM_planar_static_bspline_limited(benchmark::State& s) { planar_static_bspline<limit::velocity>(s); }
 void BM_planar_static_bspline_eliminated_limited(benchmark::State& s) {
@@ -164,13 +170,21 @@ Eigen::VectorXd panda_start(const Model& model) {
 }
 
 /// A circle of radius 0.1 m in the y-z plane around the start pose, with a slow roll about the world z axis.
+/// Written as a control loop would write it: three sine-cosine pairs (predik's own sincos, the one the
+/// kinematics use) and the z rotation built from its sine and cosine.
 struct PandaCircle {
   Transform<double> start;
   void operator()(const double& t, TaskReference<double>& out) const {
     const double w = 1.0, r = 0.1, wz = 0.3;
-    out.pose.p = start.p + Eigen::Vector3d(0, r * std::sin(w * t), r * (std::cos(w * t) - 1));
-    out.pose.R = Eigen::AngleAxisd(0.2 * std::sin(wz * t), Eigen::Vector3d::UnitZ()).toRotationMatrix() * start.R;
-    out.velocity << 0, 0, 0.2 * wz * std::cos(wz * t), 0, r * w * std::cos(w * t), -r * w * std::sin(w * t);
+    double s, c, sz, cz, sa, ca;
+    detail::sincos(w * t, s, c);
+    detail::sincos(wz * t, sz, cz);
+    detail::sincos(0.2 * sz, sa, ca);
+    out.pose.p = start.p + Eigen::Vector3d(0, r * s, r * (c - 1));
+    Eigen::Matrix3d rz;
+    rz << ca, -sa, 0, sa, ca, 0, 0, 0, 1;
+    out.pose.R.noalias() = rz * start.R;
+    out.velocity << 0, 0, 0.2 * wz * cz, 0, r * w * c, -r * w * s;
   }
 };
 
