@@ -72,32 +72,10 @@ class ActiveSetSolver {
 
   /// Sizes the workspace for n variables and m rows; afterwards solve() does not
   /// allocate for problems of at most this size.
-  void reserve(Eigen::Index n, Eigen::Index m) {
-    if (n <= cap_n_ && m <= cap_m_) return;
-    const Eigen::Index nn = n > cap_n_ ? n : cap_n_;
-    const Eigen::Index mm = m > cap_m_ ? m : cap_m_;
-    cap_n_ = nn;
-    cap_m_ = mm;
-    factor_.reserve(nn);
-    guess_.reserve(nn, mm);
-    gram_.reserve(nn, mm);
-    qr_.reserve(nn, mm);
-    row_norm_.resize(mm);
-    dscale_.resize(nn);
-    scaled_.resize(nn, mm);
-  }
+  void reserve(Eigen::Index n, Eigen::Index m);
 
   /// Solves `p` into `res` (see the file comment). Returns res.status.
-  QpStatus solve(const Problem& p, Result& res) {
-    info_ = ActiveSetInfo{};
-    res.iterations = 0;
-    const Eigen::Index n = p.num_variables();
-    const Eigen::Index m = p.num_rows();
-    if (!valid_sizes(p)) return fail(res, QpStatus::invalid_input, n, m);
-    reserve(n, m);
-    if (badly_scaled(p)) return solve_equilibrated(p, res);
-    return solve_core(p, res);
-  }
+  QpStatus solve(const Problem& p, Result& res);
 
  private:
   using VecM = Eigen::Matrix<Scalar, M, 1>;
@@ -105,140 +83,22 @@ class ActiveSetSolver {
 
   /// The positive diagonal entries of H span more than equilibrate_ratio (only finite
   /// diagonals are looked at; invalid values are reported by solve_core).
-  bool badly_scaled(const Problem& p) const {
-    Scalar lo = std::numeric_limits<Scalar>::infinity(), hi(0);
-    for (Eigen::Index i = 0; i < p.H.rows(); ++i) {
-      const Scalar h = p.H(i, i);
-      if (h > Scalar(0) && h < std::numeric_limits<Scalar>::infinity()) {
-        lo = std::min(lo, h);
-        hi = std::max(hi, h);
-      }
-    }
-    return hi > Scalar(active_set_tuning::equilibrate_ratio) * lo;
-  }
+  bool badly_scaled(const Problem& p) const;
 
   /// Solves D H D xs + D g with the bounds lb / D, ub / D and rows A D (D_ii = H_ii^{-1/2} where
   /// H_ii > 0, else 1), then x = D xs, y_bounds = ys / D (rows and objective unchanged). The
   /// scaled copy is sized by reserve() (fixed sizes: no allocation; dynamic: it is resized
   /// when the problem's size differs from the last equilibrated one).
-  QpStatus solve_equilibrated(const Problem& p, Result& res) {
-    const Eigen::Index n = p.num_variables(), m = p.num_rows();
-    info_.equilibrated = true;
-    for (Eigen::Index i = 0; i < n; ++i) {
-      const Scalar h = p.H(i, i);
-      dscale_(i) = h > Scalar(0) && h < std::numeric_limits<Scalar>::infinity() ? Scalar(1) / std::sqrt(h) : Scalar(1);
-    }
-    if (scaled_.H.rows() != n || scaled_.A.rows() != m) scaled_.resize(n, m);
-    const auto d = dscale_.head(n);
-    scaled_.H = d.asDiagonal() * p.H * d.asDiagonal();
-    scaled_.g = p.g.cwiseProduct(d);
-    scaled_.lb = p.lb.cwiseQuotient(d);
-    scaled_.ub = p.ub.cwiseQuotient(d);
-    scaled_.A = p.A * d.asDiagonal();
-    scaled_.lA = p.lA;
-    scaled_.uA = p.uA;
-    scaled_.hessian_diagonal = p.hessian_diagonal;
-    if (settings_.warm_start && res.x.size() == n) res.x = res.x.cwiseQuotient(d);
-    const QpStatus st = solve_core(scaled_, res);
-    info_.equilibrated = true;
-    if (res.x.size() == n) {
-      res.x = res.x.cwiseProduct(d);
-      res.y_bounds = res.y_bounds.cwiseQuotient(d);
-    }
-    return st;
-  }
+  QpStatus solve_equilibrated(const Problem& p, Result& res);
 
-  QpStatus solve_core(const Problem& p, Result& res) {
-    const Eigen::Index n = p.num_variables();
-    const Eigen::Index m = p.num_rows();
-    // H equal to the H of the stored factor (validated when it was factored): reuse
-    const bool reuse = factor_.same(p.H, p.hessian_diagonal);
-    if (!valid_values(p, !reuse)) return fail(res, QpStatus::invalid_input, n, m);
-    if (res.x.size() != n || res.y_bounds.size() != n || res.y_rows.size() != m || res.active_bounds.size() != n ||
-        res.active_rows.size() != m) {
-      res.resize(n, m);
-    }
-    if (!reuse && !factor_.factor(p.H, p.hessian_diagonal)) return fail(res, QpStatus::unbounded_or_nonconvex, n, m);
-    const bool definite = factor_.rho == Scalar(0);
-    info_.factor_reused = reuse;
-    info_.rho = double(factor_.rho);
-
-    const bool warm = settings_.warm_start && ws_valid(res, n, m);
-    if (warm && definite && guess_.verify(p, factor_, settings_, res)) {
-      info_.guess_verified = true;
-      info_.outer_iterations = 1;
-      return res.status;
-    }
-    for (Eigen::Index j = 0; j < m; ++j) row_norm_(j) = p.A.row(j).norm();
-    int iters = 0;
-    bool warm_off = false;
-    if (definite) {
-      const QpStatus st =
-          gram_.solve(p, factor_.L, factor_.diag, factor_.stamp, row_norm_, res, warm, settings_, iters);
-      if (st == QpStatus::optimal) {
-        info_.outer_iterations = 1;
-        gram_.write(p, factor_.L, res);
-        res.iterations = iters;
-        res.status = QpStatus::optimal;
-        if (working_set_holds(p, res)) return res.status;
-        iters = 0;  // rounding left a side of W off: the Q R method decides from a cold start
-        warm_off = true;
-      }
-      // not optimal (infeasible, a numerical issue, the iteration limit): the Q R method
-      // decides, from the same start
-    }
-    info_.qr_method = true;
-    if (warm_off) {
-      res.active_bounds.setConstant(ActiveSide::inactive);
-      res.active_rows.setConstant(ActiveSide::inactive);
-    }
-    QpStatus st = qr_.solve(p, factor_, row_norm_, settings_, res, warm && !warm_off, iters, info_.outer_iterations);
-    res.iterations = iters;
-    if (st == QpStatus::optimal && !working_set_holds(p, res)) {
-      st = res.status = QpStatus::numerical_issue;
-      info_.reason =
-          "rounding: a constraint of the final working set does not hold at x (the unconstrained minimizer is "
-          "too far from the solution for the precision: a badly scaled problem)";
-    } else if (st == QpStatus::numerical_issue && info_.reason[0] == '\0') {
-      info_.reason = "rounding: a constraint of the working set drifted off and recomputing did not restore it";
-    }
-    return st;
-  }
+  QpStatus solve_core(const Problem& p, Result& res);
 
   /// The inequality sides of the final working set (and the equalities) hold at res.x to the
   /// feasibility tolerance: an x that is optimal for W but not on W (rounding, cancellation
   /// in x = x0 + H^{-1} N_W u) is not reported optimal.
-  bool working_set_holds(const Problem& p, const Result& res) const {
-    const Scalar tol = Scalar(settings_.tolerance);
-    auto off = [tol](Scalar v, Scalar b) {
-      const Scalar ab = std::abs(b);
-      return !(std::abs(v - b) <= tol * (Scalar(1) + (ab < Scalar(1e15) ? ab : Scalar(0))));
-    };
-    const Eigen::Index n = p.num_variables(), m = p.num_rows();
-    for (Eigen::Index i = 0; i < n; ++i) {
-      const ActiveSide as = res.active_bounds(i);
-      if ((as == ActiveSide::lower || as == ActiveSide::equality) && off(res.x(i), p.lb(i))) return false;
-      if (as == ActiveSide::upper && off(res.x(i), p.ub(i))) return false;
-    }
-    for (Eigen::Index j = 0; j < m; ++j) {
-      const ActiveSide as = res.active_rows(j);
-      if (as == ActiveSide::inactive) continue;
-      const Scalar ax = p.A.row(j).dot(res.x);
-      if ((as == ActiveSide::lower || as == ActiveSide::equality) && off(ax, p.lA(j))) return false;
-      if (as == ActiveSide::upper && off(ax, p.uA(j))) return false;
-    }
-    return true;
-  }
+  bool working_set_holds(const Problem& p, const Result& res) const;
 
-  QpStatus fail(Result& res, QpStatus st, Eigen::Index n, Eigen::Index m) {
-    if (res.x.size() != n || res.y_rows.size() != m) {
-      if (n >= 0 && m >= 0 && (N == Eigen::Dynamic || n == N) && (M == Eigen::Dynamic || m == M)) res.resize(n, m);
-    }
-    res.status = st;
-    res.iterations = 0;
-    res.objective = std::numeric_limits<Scalar>::quiet_NaN();
-    return st;
-  }
+  QpStatus fail(Result& res, QpStatus st, Eigen::Index n, Eigen::Index m);
 
   static bool valid_sizes(const Problem& p) {
     const Eigen::Index n = p.H.rows();
@@ -254,34 +114,7 @@ class ActiveSetSolver {
   }
 
   /// Values of a problem with valid sizes; H (finite, symmetric) only when check_h.
-  bool valid_values(const Problem& p, bool check_h) const {
-    using std::abs;
-    const Eigen::Index n = p.H.rows();
-    const Eigen::Index m = p.A.rows();
-    if (!all_finite(p.g) || !all_finite(p.A)) return false;
-    if (check_h && p.hessian_diagonal) {
-      if (!all_finite(p.H.diagonal())) return false;  // off-diagonal entries are not read
-    } else if (check_h) {
-      if (!all_finite(p.H)) return false;
-      const Scalar hmax = n > 0 ? Scalar(p.H.cwiseAbs().maxCoeff()) : Scalar(0);
-      const Scalar sym_tol = Scalar(active_set_tuning::symmetry) * std::max(Scalar(1), hmax);
-      for (Eigen::Index i = 0; i < n; ++i)
-        for (Eigen::Index j = 0; j < i; ++j)
-          if (abs(p.H(i, j) - p.H(j, i)) > sym_tol) return false;
-    }
-    // l <= u with l < inf and u > -inf (false for NaN): branch-free, so it vectorizes
-    const Scalar inf = std::numeric_limits<Scalar>::infinity();
-    bool ok = true;
-    for (Eigen::Index i = 0; i < n; ++i) {
-      const Scalar l = p.lb(i), u = p.ub(i);
-      ok &= (l <= u) & (l < inf) & (u > -inf);
-    }
-    for (Eigen::Index j = 0; j < m; ++j) {
-      const Scalar l = p.lA(j), u = p.uA(j);
-      ok &= (l <= u) & (l < inf) & (u > -inf);
-    }
-    return ok;
-  }
+  bool valid_values(const Problem& p, bool check_h) const;
 
   bool ws_valid(const Result& res, Eigen::Index n, Eigen::Index m) const {
     return res.active_bounds.size() == n && res.active_rows.size() == m;
@@ -298,6 +131,196 @@ class ActiveSetSolver {
   VecN dscale_;     // equilibration D
   Problem scaled_;  // the equilibrated problem (badly scaled H only)
 };
+
+template <class Scalar_, int N_, int M_>
+void ActiveSetSolver<Scalar_, N_, M_>::reserve(Eigen::Index n, Eigen::Index m) {
+  if (n <= cap_n_ && m <= cap_m_) return;
+  const Eigen::Index nn = n > cap_n_ ? n : cap_n_;
+  const Eigen::Index mm = m > cap_m_ ? m : cap_m_;
+  cap_n_ = nn;
+  cap_m_ = mm;
+  factor_.reserve(nn);
+  guess_.reserve(nn, mm);
+  gram_.reserve(nn, mm);
+  qr_.reserve(nn, mm);
+  row_norm_.resize(mm);
+  dscale_.resize(nn);
+  scaled_.resize(nn, mm);
+}
+
+template <class Scalar_, int N_, int M_>
+QpStatus ActiveSetSolver<Scalar_, N_, M_>::solve(const Problem& p, Result& res) {
+  info_ = ActiveSetInfo{};
+  res.iterations = 0;
+  const Eigen::Index n = p.num_variables();
+  const Eigen::Index m = p.num_rows();
+  if (!valid_sizes(p)) return fail(res, QpStatus::invalid_input, n, m);
+  reserve(n, m);
+  if (badly_scaled(p)) return solve_equilibrated(p, res);
+  return solve_core(p, res);
+}
+
+template <class Scalar_, int N_, int M_>
+bool ActiveSetSolver<Scalar_, N_, M_>::badly_scaled(const Problem& p) const {
+  Scalar lo = std::numeric_limits<Scalar>::infinity(), hi(0);
+  for (Eigen::Index i = 0; i < p.H.rows(); ++i) {
+    const Scalar h = p.H(i, i);
+    if (h > Scalar(0) && h < std::numeric_limits<Scalar>::infinity()) {
+      lo = std::min(lo, h);
+      hi = std::max(hi, h);
+    }
+  }
+  return hi > Scalar(active_set_tuning::equilibrate_ratio) * lo;
+}
+
+template <class Scalar_, int N_, int M_>
+QpStatus ActiveSetSolver<Scalar_, N_, M_>::solve_equilibrated(const Problem& p, Result& res) {
+  const Eigen::Index n = p.num_variables(), m = p.num_rows();
+  info_.equilibrated = true;
+  for (Eigen::Index i = 0; i < n; ++i) {
+    const Scalar h = p.H(i, i);
+    dscale_(i) = h > Scalar(0) && h < std::numeric_limits<Scalar>::infinity() ? Scalar(1) / std::sqrt(h) : Scalar(1);
+  }
+  if (scaled_.H.rows() != n || scaled_.A.rows() != m) scaled_.resize(n, m);
+  const auto d = dscale_.head(n);
+  scaled_.H = d.asDiagonal() * p.H * d.asDiagonal();
+  scaled_.g = p.g.cwiseProduct(d);
+  scaled_.lb = p.lb.cwiseQuotient(d);
+  scaled_.ub = p.ub.cwiseQuotient(d);
+  scaled_.A = p.A * d.asDiagonal();
+  scaled_.lA = p.lA;
+  scaled_.uA = p.uA;
+  scaled_.hessian_diagonal = p.hessian_diagonal;
+  if (settings_.warm_start && res.x.size() == n) res.x = res.x.cwiseQuotient(d);
+  const QpStatus st = solve_core(scaled_, res);
+  info_.equilibrated = true;
+  if (res.x.size() == n) {
+    res.x = res.x.cwiseProduct(d);
+    res.y_bounds = res.y_bounds.cwiseQuotient(d);
+  }
+  return st;
+}
+
+template <class Scalar_, int N_, int M_>
+QpStatus ActiveSetSolver<Scalar_, N_, M_>::solve_core(const Problem& p, Result& res) {
+  const Eigen::Index n = p.num_variables();
+  const Eigen::Index m = p.num_rows();
+  // H equal to the H of the stored factor (validated when it was factored): reuse
+  const bool reuse = factor_.same(p.H, p.hessian_diagonal);
+  if (!valid_values(p, !reuse)) return fail(res, QpStatus::invalid_input, n, m);
+  if (res.x.size() != n || res.y_bounds.size() != n || res.y_rows.size() != m || res.active_bounds.size() != n ||
+      res.active_rows.size() != m) {
+    res.resize(n, m);
+  }
+  if (!reuse && !factor_.factor(p.H, p.hessian_diagonal)) return fail(res, QpStatus::unbounded_or_nonconvex, n, m);
+  const bool definite = factor_.rho == Scalar(0);
+  info_.factor_reused = reuse;
+  info_.rho = double(factor_.rho);
+
+  const bool warm = settings_.warm_start && ws_valid(res, n, m);
+  if (warm && definite && guess_.verify(p, factor_, settings_, res)) {
+    info_.guess_verified = true;
+    info_.outer_iterations = 1;
+    return res.status;
+  }
+  for (Eigen::Index j = 0; j < m; ++j) row_norm_(j) = p.A.row(j).norm();
+  int iters = 0;
+  bool warm_off = false;
+  if (definite) {
+    const QpStatus st = gram_.solve(p, factor_.L, factor_.diag, factor_.stamp, row_norm_, res, warm, settings_, iters);
+    if (st == QpStatus::optimal) {
+      info_.outer_iterations = 1;
+      gram_.write(p, factor_.L, res);
+      res.iterations = iters;
+      res.status = QpStatus::optimal;
+      if (working_set_holds(p, res)) return res.status;
+      iters = 0;  // rounding left a side of W off: the Q R method decides from a cold start
+      warm_off = true;
+    }
+    // not optimal (infeasible, a numerical issue, the iteration limit): the Q R method
+    // decides, from the same start
+  }
+  info_.qr_method = true;
+  if (warm_off) {
+    res.active_bounds.setConstant(ActiveSide::inactive);
+    res.active_rows.setConstant(ActiveSide::inactive);
+  }
+  QpStatus st = qr_.solve(p, factor_, row_norm_, settings_, res, warm && !warm_off, iters, info_.outer_iterations);
+  res.iterations = iters;
+  if (st == QpStatus::optimal && !working_set_holds(p, res)) {
+    st = res.status = QpStatus::numerical_issue;
+    info_.reason =
+        "rounding: a constraint of the final working set does not hold at x (the unconstrained minimizer is "
+        "too far from the solution for the precision: a badly scaled problem)";
+  } else if (st == QpStatus::numerical_issue && info_.reason[0] == '\0') {
+    info_.reason = "rounding: a constraint of the working set drifted off and recomputing did not restore it";
+  }
+  return st;
+}
+
+template <class Scalar_, int N_, int M_>
+bool ActiveSetSolver<Scalar_, N_, M_>::working_set_holds(const Problem& p, const Result& res) const {
+  const Scalar tol = Scalar(settings_.tolerance);
+  auto off = [tol](Scalar v, Scalar b) {
+    const Scalar ab = std::abs(b);
+    return !(std::abs(v - b) <= tol * (Scalar(1) + (ab < Scalar(1e15) ? ab : Scalar(0))));
+  };
+  const Eigen::Index n = p.num_variables(), m = p.num_rows();
+  for (Eigen::Index i = 0; i < n; ++i) {
+    const ActiveSide as = res.active_bounds(i);
+    if ((as == ActiveSide::lower || as == ActiveSide::equality) && off(res.x(i), p.lb(i))) return false;
+    if (as == ActiveSide::upper && off(res.x(i), p.ub(i))) return false;
+  }
+  for (Eigen::Index j = 0; j < m; ++j) {
+    const ActiveSide as = res.active_rows(j);
+    if (as == ActiveSide::inactive) continue;
+    const Scalar ax = p.A.row(j).dot(res.x);
+    if ((as == ActiveSide::lower || as == ActiveSide::equality) && off(ax, p.lA(j))) return false;
+    if (as == ActiveSide::upper && off(ax, p.uA(j))) return false;
+  }
+  return true;
+}
+
+template <class Scalar_, int N_, int M_>
+QpStatus ActiveSetSolver<Scalar_, N_, M_>::fail(Result& res, QpStatus st, Eigen::Index n, Eigen::Index m) {
+  if (res.x.size() != n || res.y_rows.size() != m) {
+    if (n >= 0 && m >= 0 && (N == Eigen::Dynamic || n == N) && (M == Eigen::Dynamic || m == M)) res.resize(n, m);
+  }
+  res.status = st;
+  res.iterations = 0;
+  res.objective = std::numeric_limits<Scalar>::quiet_NaN();
+  return st;
+}
+
+template <class Scalar_, int N_, int M_>
+bool ActiveSetSolver<Scalar_, N_, M_>::valid_values(const Problem& p, bool check_h) const {
+  using std::abs;
+  const Eigen::Index n = p.H.rows();
+  const Eigen::Index m = p.A.rows();
+  if (!all_finite(p.g) || !all_finite(p.A)) return false;
+  if (check_h && p.hessian_diagonal) {
+    if (!all_finite(p.H.diagonal())) return false;  // off-diagonal entries are not read
+  } else if (check_h) {
+    if (!all_finite(p.H)) return false;
+    const Scalar hmax = n > 0 ? Scalar(p.H.cwiseAbs().maxCoeff()) : Scalar(0);
+    const Scalar sym_tol = Scalar(active_set_tuning::symmetry) * std::max(Scalar(1), hmax);
+    for (Eigen::Index i = 0; i < n; ++i)
+      for (Eigen::Index j = 0; j < i; ++j)
+        if (abs(p.H(i, j) - p.H(j, i)) > sym_tol) return false;
+  }
+  // l <= u with l < inf and u > -inf (false for NaN): branch-free, so it vectorizes
+  const Scalar inf = std::numeric_limits<Scalar>::infinity();
+  bool ok = true;
+  for (Eigen::Index i = 0; i < n; ++i) {
+    const Scalar l = p.lb(i), u = p.ub(i);
+    ok &= (l <= u) & (l < inf) & (u > -inf);
+  }
+  for (Eigen::Index j = 0; j < m; ++j) {
+    const Scalar l = p.lA(j), u = p.uA(j);
+    ok &= (l <= u) & (l < inf) & (u > -inf);
+  }
+  return ok;
+}
 
 static_assert(QpSolver<ActiveSetSolver<double, 13, 6>>);
 static_assert(QpSolver<ActiveSetSolver<double>>);
