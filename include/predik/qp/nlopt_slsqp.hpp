@@ -68,189 +68,15 @@ class NloptSlsqpSolver {
     A_.resize(m, n);
   }
 
-  QpStatus solve(const Problem& p, Result& res) {
-    const Eigen::Index n = p.num_variables(), m = p.num_rows();
-    if (!valid(p)) {
-      if ((N == Eigen::Dynamic || n == N) && (M == Eigen::Dynamic || m == M) && p.g.size() == n) res.resize(n, m);
-      res.status = QpStatus::invalid_input;
-      res.iterations = 0;
-      res.objective = std::numeric_limits<Scalar>::quiet_NaN();
-      return res.status;
-    }
-    if (res.x.size() != n || res.y_rows.size() != m) res.resize(n, m);
-    H_ = p.H.template cast<double>();
-    g_ = p.g.template cast<double>();
-    A_ = p.A.template cast<double>();
-    const double inf = std::numeric_limits<double>::infinity();
-    eq_.clear();
-    lo_.clear();
-    hi_.clear();
-    for (Eigen::Index j = 0; j < m; ++j) {
-      const double l = double(p.lA(j)), u = double(p.uA(j));
-      if (l == u)
-        eq_.push_back(j);
-      else {
-        if (l > -inf) lo_.push_back(j);
-        if (u < inf) hi_.push_back(j);
-      }
-    }
-    lA_ = p.lA.template cast<double>();
-    uA_ = p.uA.template cast<double>();
-    if (!eq_.empty()) {
-      // SLSQP needs independent equalities (at most n): keep a maximal independent
-      // subset (column-pivoted QR); the final check still tests every row
-      Eigen::MatrixXd Aeq_t(n, Eigen::Index(eq_.size()));
-      for (std::size_t k = 0; k < eq_.size(); ++k) Aeq_t.col(Eigen::Index(k)) = A_.row(eq_[k]).transpose();
-      Eigen::ColPivHouseholderQR<Eigen::MatrixXd> qr(Aeq_t);
-      qr.setThreshold(1e-10);
-      const Eigen::Index rank = qr.rank();
-      std::vector<Eigen::Index> keep;
-      for (Eigen::Index k = 0; k < rank; ++k) keep.push_back(eq_[std::size_t(qr.colsPermutation().indices()(k))]);
-      std::sort(keep.begin(), keep.end());
-      eq_ = keep;
-    }
-
-    try {
-      return run(p, res);
-    } catch (const std::exception&) {  // NLopt refused the problem (e.g. out of memory)
-      res.status = QpStatus::numerical_issue;
-      return res.status;
-    }
-  }
+  QpStatus solve(const Problem& p, Result& res);
 
  private:
-  QpStatus run(const Problem& p, Result& res) {
-    const Eigen::Index n = p.num_variables();
-    nlopt::opt opt(nlopt::LD_SLSQP, unsigned(n));
-    std::vector<double> lb(static_cast<std::size_t>(n)), ub(static_cast<std::size_t>(n)),
-        x(static_cast<std::size_t>(n));
-    const bool warm = settings_.warm_start && res.x.size() == n && res.x.allFinite();
-    for (Eigen::Index i = 0; i < n; ++i) {
-      lb[std::size_t(i)] = double(p.lb(i));
-      ub[std::size_t(i)] = double(p.ub(i));
-      const double x0 = warm ? double(res.x(i)) : 0.0;
-      x[std::size_t(i)] = std::clamp(x0, lb[std::size_t(i)], ub[std::size_t(i)]);
-    }
-    opt.set_lower_bounds(lb);
-    opt.set_upper_bounds(ub);
-    opt.set_min_objective(&NloptSlsqpSolver::objective_cb, this);
-    if (!eq_.empty())
-      opt.add_equality_mconstraint(&NloptSlsqpSolver::eq_cb, this, std::vector<double>(eq_.size(), 1e-10));
-    if (!lo_.empty() || !hi_.empty())
-      opt.add_inequality_mconstraint(&NloptSlsqpSolver::ineq_cb, this,
-                                     std::vector<double>(lo_.size() + hi_.size(), 1e-10));
-    opt.set_xtol_rel(1e-12);
-    opt.set_ftol_rel(1e-14);
-    opt.set_maxeval(std::max(100, 10 * settings_.max_iterations));
-    evals_ = 0;
-    double f = 0;
-    last_ = nlopt::FAILURE;
-    try {
-      last_ = opt.optimize(x, f);
-    } catch (const nlopt::roundoff_limited&) {
-      last_ = nlopt::ROUNDOFF_LIMITED;
-    } catch (const nlopt::forced_stop&) {
-      last_ = nlopt::FORCED_STOP;
-    } catch (const std::exception&) {
-      last_ = nlopt::FAILURE;
-    }
-    Eigen::VectorXd xv(n);
-    for (Eigen::Index i = 0; i < n; ++i) xv(i) = x[std::size_t(i)];
-    res.iterations = evals_;
-    res.x = xv.template cast<Scalar>();
-    res.objective = Scalar(0.5 * xv.dot(H_ * xv) + g_.dot(xv));
-    res.status = classify(p, xv, res);
-    return res.status;
-  }
+  QpStatus run(const Problem& p, Result& res);
 
-  bool valid(const Problem& p) const {
-    const Eigen::Index n = p.H.rows(), m = p.A.rows();
-    if (p.H.cols() != n || p.g.size() != n || p.lb.size() != n || p.ub.size() != n) return false;
-    if (p.A.cols() != n || p.lA.size() != m || p.uA.size() != m) return false;
-    if (!p.H.allFinite() || !p.g.allFinite() || !p.A.allFinite()) return false;
-    const double hmax = n > 0 ? double(p.H.cwiseAbs().maxCoeff()) : 0.0;
-    if (n > 0 && double((p.H - p.H.transpose()).cwiseAbs().maxCoeff()) > 1e-9 * std::max(1.0, hmax)) return false;
-    const double inf = std::numeric_limits<double>::infinity();
-    for (Eigen::Index i = 0; i < n; ++i) {
-      const double l = double(p.lb(i)), u = double(p.ub(i));
-      if (std::isnan(l) || std::isnan(u) || l > u || l == inf || u == -inf) return false;
-    }
-    for (Eigen::Index j = 0; j < m; ++j) {
-      const double l = double(p.lA(j)), u = double(p.uA(j));
-      if (std::isnan(l) || std::isnan(u) || l > u || l == inf || u == -inf) return false;
-    }
-    return true;
-  }
+  bool valid(const Problem& p) const;
 
   /// Our status of the final SLSQP point (never trusts NLopt's code).
-  QpStatus classify(const Problem& p, const Eigen::VectorXd& x, Result& res) const {
-    const Eigen::Index n = x.size(), m = A_.rows();
-    res.y_bounds.setZero();
-    res.y_rows.setZero();
-    res.active_bounds.setConstant(ActiveSide::inactive);
-    res.active_rows.setConstant(ActiveSide::inactive);
-    if (!x.allFinite()) return QpStatus::numerical_issue;
-    const Eigen::VectorXd ax = A_ * x;
-    // feasibility, and the near-active constraints
-    double viol = 0;
-    std::vector<Eigen::Index> act;  // column ids: i < n bound i, n + j row j
-    std::vector<int> side;          // -1 lower, +1 upper, 0 equality
-    auto test = [&](double val, double l, double u, Eigen::Index id) {
-      const double sl = std::isfinite(l) ? (l - val) / (1.0 + std::abs(l)) : -1.0;
-      const double su = std::isfinite(u) ? (val - u) / (1.0 + std::abs(u)) : -1.0;
-      viol = std::max({viol, sl, su});
-      if (l == u) {
-        act.push_back(id);
-        side.push_back(0);
-      } else if (sl >= -check_.active) {
-        act.push_back(id);
-        side.push_back(-1);
-      } else if (su >= -check_.active) {
-        act.push_back(id);
-        side.push_back(1);
-      }
-    };
-    for (Eigen::Index i = 0; i < n; ++i) test(x(i), double(p.lb(i)), double(p.ub(i)), i);
-    for (Eigen::Index j = 0; j < m; ++j) test(ax(j), lA_(j), uA_(j), n + j);
-    // SLSQP cannot certify infeasibility: an infeasible final point is a failure
-    if (viol > check_.feasibility)
-      return last_ == nlopt::MAXEVAL_REACHED ? QpStatus::max_iterations : QpStatus::numerical_issue;
-    // multipliers: least squares on  H x + g + N y = 0  over the near-active set
-    const Eigen::VectorXd grad = H_ * x + g_;
-    Eigen::MatrixXd Nm(n, Eigen::Index(act.size()));
-    for (std::size_t c = 0; c < act.size(); ++c) {
-      if (act[c] < n)
-        Nm.col(Eigen::Index(c)) = Eigen::VectorXd::Unit(n, act[c]);
-      else
-        Nm.col(Eigen::Index(c)) = A_.row(act[c] - n).transpose();
-    }
-    Eigen::VectorXd y = Eigen::VectorXd::Zero(Eigen::Index(act.size()));
-    if (!act.empty()) y = Nm.colPivHouseholderQr().solve(-grad);
-    const Eigen::VectorXd resid = grad + Nm * y;
-    const double ynorm = y.size() ? y.lpNorm<Eigen::Infinity>() : 0.0;
-    const double scale = 1.0 + std::max({grad.lpNorm<Eigen::Infinity>(), (H_ * x).lpNorm<Eigen::Infinity>(),
-                                         g_.lpNorm<Eigen::Infinity>(), (Nm * y).lpNorm<Eigen::Infinity>()});
-    bool kkt = resid.lpNorm<Eigen::Infinity>() <= check_.stationarity * scale;
-    for (std::size_t c = 0; c < act.size(); ++c) {
-      const double yc = y(Eigen::Index(c));
-      if (side[c] < 0 && yc > check_.stationarity * (1.0 + ynorm)) kkt = false;
-      if (side[c] > 0 && yc < -check_.stationarity * (1.0 + ynorm)) kkt = false;
-    }
-    for (std::size_t c = 0; c < act.size(); ++c) {
-      const ActiveSide as = side[c] == 0 ? ActiveSide::equality : (side[c] < 0 ? ActiveSide::lower : ActiveSide::upper);
-      const Eigen::Index id = act[c];
-      if (id < n) {
-        res.y_bounds(id) = Scalar(y(Eigen::Index(c)));
-        res.active_bounds(id) = as;
-      } else {
-        res.y_rows(id - n) = Scalar(y(Eigen::Index(c)));
-        res.active_rows(id - n) = as;
-      }
-    }
-    if (kkt) return QpStatus::optimal;
-    if (last_ == nlopt::MAXEVAL_REACHED) return QpStatus::max_iterations;
-    return QpStatus::numerical_issue;
-  }
+  QpStatus classify(const Problem& p, const Eigen::VectorXd& x, Result& res) const;
 
   static double objective_cb(unsigned n, const double* x, double* grad, void* data) {
     auto* self = static_cast<NloptSlsqpSolver*>(data);
@@ -294,6 +120,191 @@ class NloptSlsqpSolver {
   Eigen::VectorXd g_, lA_, uA_;
   std::vector<Eigen::Index> eq_, lo_, hi_;
 };
+
+template <class Scalar_, int N_, int M_>
+QpStatus NloptSlsqpSolver<Scalar_, N_, M_>::solve(const Problem& p, Result& res) {
+  const Eigen::Index n = p.num_variables(), m = p.num_rows();
+  if (!valid(p)) {
+    if ((N == Eigen::Dynamic || n == N) && (M == Eigen::Dynamic || m == M) && p.g.size() == n) res.resize(n, m);
+    res.status = QpStatus::invalid_input;
+    res.iterations = 0;
+    res.objective = std::numeric_limits<Scalar>::quiet_NaN();
+    return res.status;
+  }
+  if (res.x.size() != n || res.y_rows.size() != m) res.resize(n, m);
+  H_ = p.H.template cast<double>();
+  g_ = p.g.template cast<double>();
+  A_ = p.A.template cast<double>();
+  const double inf = std::numeric_limits<double>::infinity();
+  eq_.clear();
+  lo_.clear();
+  hi_.clear();
+  for (Eigen::Index j = 0; j < m; ++j) {
+    const double l = double(p.lA(j)), u = double(p.uA(j));
+    if (l == u)
+      eq_.push_back(j);
+    else {
+      if (l > -inf) lo_.push_back(j);
+      if (u < inf) hi_.push_back(j);
+    }
+  }
+  lA_ = p.lA.template cast<double>();
+  uA_ = p.uA.template cast<double>();
+  if (!eq_.empty()) {
+    // SLSQP needs independent equalities (at most n): keep a maximal independent
+    // subset (column-pivoted QR); the final check still tests every row
+    Eigen::MatrixXd Aeq_t(n, Eigen::Index(eq_.size()));
+    for (std::size_t k = 0; k < eq_.size(); ++k) Aeq_t.col(Eigen::Index(k)) = A_.row(eq_[k]).transpose();
+    Eigen::ColPivHouseholderQR<Eigen::MatrixXd> qr(Aeq_t);
+    qr.setThreshold(1e-10);
+    const Eigen::Index rank = qr.rank();
+    std::vector<Eigen::Index> keep;
+    for (Eigen::Index k = 0; k < rank; ++k) keep.push_back(eq_[std::size_t(qr.colsPermutation().indices()(k))]);
+    std::sort(keep.begin(), keep.end());
+    eq_ = keep;
+  }
+
+  try {
+    return run(p, res);
+  } catch (const std::exception&) {  // NLopt refused the problem (e.g. out of memory)
+    res.status = QpStatus::numerical_issue;
+    return res.status;
+  }
+}
+
+template <class Scalar_, int N_, int M_>
+QpStatus NloptSlsqpSolver<Scalar_, N_, M_>::run(const Problem& p, Result& res) {
+  const Eigen::Index n = p.num_variables();
+  nlopt::opt opt(nlopt::LD_SLSQP, unsigned(n));
+  std::vector<double> lb(static_cast<std::size_t>(n)), ub(static_cast<std::size_t>(n)), x(static_cast<std::size_t>(n));
+  const bool warm = settings_.warm_start && res.x.size() == n && res.x.allFinite();
+  for (Eigen::Index i = 0; i < n; ++i) {
+    lb[std::size_t(i)] = double(p.lb(i));
+    ub[std::size_t(i)] = double(p.ub(i));
+    const double x0 = warm ? double(res.x(i)) : 0.0;
+    x[std::size_t(i)] = std::clamp(x0, lb[std::size_t(i)], ub[std::size_t(i)]);
+  }
+  opt.set_lower_bounds(lb);
+  opt.set_upper_bounds(ub);
+  opt.set_min_objective(&NloptSlsqpSolver::objective_cb, this);
+  if (!eq_.empty())
+    opt.add_equality_mconstraint(&NloptSlsqpSolver::eq_cb, this, std::vector<double>(eq_.size(), 1e-10));
+  if (!lo_.empty() || !hi_.empty())
+    opt.add_inequality_mconstraint(&NloptSlsqpSolver::ineq_cb, this,
+                                   std::vector<double>(lo_.size() + hi_.size(), 1e-10));
+  opt.set_xtol_rel(1e-12);
+  opt.set_ftol_rel(1e-14);
+  opt.set_maxeval(std::max(100, 10 * settings_.max_iterations));
+  evals_ = 0;
+  double f = 0;
+  last_ = nlopt::FAILURE;
+  try {
+    last_ = opt.optimize(x, f);
+  } catch (const nlopt::roundoff_limited&) {
+    last_ = nlopt::ROUNDOFF_LIMITED;
+  } catch (const nlopt::forced_stop&) {
+    last_ = nlopt::FORCED_STOP;
+  } catch (const std::exception&) {
+    last_ = nlopt::FAILURE;
+  }
+  Eigen::VectorXd xv(n);
+  for (Eigen::Index i = 0; i < n; ++i) xv(i) = x[std::size_t(i)];
+  res.iterations = evals_;
+  res.x = xv.template cast<Scalar>();
+  res.objective = Scalar(0.5 * xv.dot(H_ * xv) + g_.dot(xv));
+  res.status = classify(p, xv, res);
+  return res.status;
+}
+
+template <class Scalar_, int N_, int M_>
+bool NloptSlsqpSolver<Scalar_, N_, M_>::valid(const Problem& p) const {
+  const Eigen::Index n = p.H.rows(), m = p.A.rows();
+  if (p.H.cols() != n || p.g.size() != n || p.lb.size() != n || p.ub.size() != n) return false;
+  if (p.A.cols() != n || p.lA.size() != m || p.uA.size() != m) return false;
+  if (!p.H.allFinite() || !p.g.allFinite() || !p.A.allFinite()) return false;
+  const double hmax = n > 0 ? double(p.H.cwiseAbs().maxCoeff()) : 0.0;
+  if (n > 0 && double((p.H - p.H.transpose()).cwiseAbs().maxCoeff()) > 1e-9 * std::max(1.0, hmax)) return false;
+  const double inf = std::numeric_limits<double>::infinity();
+  for (Eigen::Index i = 0; i < n; ++i) {
+    const double l = double(p.lb(i)), u = double(p.ub(i));
+    if (std::isnan(l) || std::isnan(u) || l > u || l == inf || u == -inf) return false;
+  }
+  for (Eigen::Index j = 0; j < m; ++j) {
+    const double l = double(p.lA(j)), u = double(p.uA(j));
+    if (std::isnan(l) || std::isnan(u) || l > u || l == inf || u == -inf) return false;
+  }
+  return true;
+}
+
+template <class Scalar_, int N_, int M_>
+QpStatus NloptSlsqpSolver<Scalar_, N_, M_>::classify(const Problem& p, const Eigen::VectorXd& x, Result& res) const {
+  const Eigen::Index n = x.size(), m = A_.rows();
+  res.y_bounds.setZero();
+  res.y_rows.setZero();
+  res.active_bounds.setConstant(ActiveSide::inactive);
+  res.active_rows.setConstant(ActiveSide::inactive);
+  if (!x.allFinite()) return QpStatus::numerical_issue;
+  const Eigen::VectorXd ax = A_ * x;
+  // feasibility, and the near-active constraints
+  double viol = 0;
+  std::vector<Eigen::Index> act;  // column ids: i < n bound i, n + j row j
+  std::vector<int> side;          // -1 lower, +1 upper, 0 equality
+  auto test = [&](double val, double l, double u, Eigen::Index id) {
+    const double sl = std::isfinite(l) ? (l - val) / (1.0 + std::abs(l)) : -1.0;
+    const double su = std::isfinite(u) ? (val - u) / (1.0 + std::abs(u)) : -1.0;
+    viol = std::max({viol, sl, su});
+    if (l == u) {
+      act.push_back(id);
+      side.push_back(0);
+    } else if (sl >= -check_.active) {
+      act.push_back(id);
+      side.push_back(-1);
+    } else if (su >= -check_.active) {
+      act.push_back(id);
+      side.push_back(1);
+    }
+  };
+  for (Eigen::Index i = 0; i < n; ++i) test(x(i), double(p.lb(i)), double(p.ub(i)), i);
+  for (Eigen::Index j = 0; j < m; ++j) test(ax(j), lA_(j), uA_(j), n + j);
+  // SLSQP cannot certify infeasibility: an infeasible final point is a failure
+  if (viol > check_.feasibility)
+    return last_ == nlopt::MAXEVAL_REACHED ? QpStatus::max_iterations : QpStatus::numerical_issue;
+  // multipliers: least squares on  H x + g + N y = 0  over the near-active set
+  const Eigen::VectorXd grad = H_ * x + g_;
+  Eigen::MatrixXd Nm(n, Eigen::Index(act.size()));
+  for (std::size_t c = 0; c < act.size(); ++c) {
+    if (act[c] < n)
+      Nm.col(Eigen::Index(c)) = Eigen::VectorXd::Unit(n, act[c]);
+    else
+      Nm.col(Eigen::Index(c)) = A_.row(act[c] - n).transpose();
+  }
+  Eigen::VectorXd y = Eigen::VectorXd::Zero(Eigen::Index(act.size()));
+  if (!act.empty()) y = Nm.colPivHouseholderQr().solve(-grad);
+  const Eigen::VectorXd resid = grad + Nm * y;
+  const double ynorm = y.size() ? y.lpNorm<Eigen::Infinity>() : 0.0;
+  const double scale = 1.0 + std::max({grad.lpNorm<Eigen::Infinity>(), (H_ * x).lpNorm<Eigen::Infinity>(),
+                                       g_.lpNorm<Eigen::Infinity>(), (Nm * y).lpNorm<Eigen::Infinity>()});
+  bool kkt = resid.lpNorm<Eigen::Infinity>() <= check_.stationarity * scale;
+  for (std::size_t c = 0; c < act.size(); ++c) {
+    const double yc = y(Eigen::Index(c));
+    if (side[c] < 0 && yc > check_.stationarity * (1.0 + ynorm)) kkt = false;
+    if (side[c] > 0 && yc < -check_.stationarity * (1.0 + ynorm)) kkt = false;
+  }
+  for (std::size_t c = 0; c < act.size(); ++c) {
+    const ActiveSide as = side[c] == 0 ? ActiveSide::equality : (side[c] < 0 ? ActiveSide::lower : ActiveSide::upper);
+    const Eigen::Index id = act[c];
+    if (id < n) {
+      res.y_bounds(id) = Scalar(y(Eigen::Index(c)));
+      res.active_bounds(id) = as;
+    } else {
+      res.y_rows(id - n) = Scalar(y(Eigen::Index(c)));
+      res.active_rows(id - n) = as;
+    }
+  }
+  if (kkt) return QpStatus::optimal;
+  if (last_ == nlopt::MAXEVAL_REACHED) return QpStatus::max_iterations;
+  return QpStatus::numerical_issue;
+}
 
 static_assert(QpSolver<NloptSlsqpSolver<double>>);
 
