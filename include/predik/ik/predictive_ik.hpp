@@ -148,110 +148,7 @@ class PredictiveIK {
   };
 
   /// Throws std::invalid_argument naming the task, the frame or the setting at fault.
-  PredictiveIK(const Model& model, Param param, Tasks tasks, Settings settings = {})
-      : model_(model), data_(model), param_(std::move(param)), tasks_(model, std::move(tasks)) {
-    n_ = Eigen::Index(model_.nv());
-    if (NV != kDyn && n_ != NV) throw std::invalid_argument("PredictiveIK: model.nv() differs from Model::NV");
-    eliminate_ = settings.eliminate_slack || kEliminate;
-    if (kStatic && eliminate_ != kEliminate)
-      throw std::invalid_argument(
-          "PredictiveIK: eliminate_slack changes the QP's sizes, which are fixed for a compile-time task set: "
-          "write eliminate_slack(tasks(...)) instead of the setting");
-    jacobian_prediction_ = settings.jacobian_prediction;
-    warm_start_ = settings.warm_start;
-    fixed_limit_tolerance_ = settings.fixed_limit_tolerance;
-    m_ = 0;
-    tasks_.for_each([&](const auto& t) { m_ += t.num_rows(); });
-    if (M != kDyn && m_ != M) throw std::logic_error("PredictiveIK: task rows differ from their compile-time count");
-    // a tree computes only what the tasks need: the root paths of their
-    // frames (a humanoid's legs are skipped when the tasks are its hands)
-    if constexpr (requires(typename Model::Data & d, std::span<const std::size_t> f) {
-                    d.set_active_frames(model, f);
-                  }) {
-      std::vector<std::size_t> frames;
-      tasks_.for_each([&](const auto& t) {
-        if constexpr (requires { t.frame; }) frames.push_back(static_cast<std::size_t>(t.frame));
-      });
-      if (!frames.empty()) data_.set_active_frames(model_, frames);
-    }
-    const VectorV zero = VectorV::Zero(n_);
-    const VectorV inf = VectorV::Constant(n_, std::numeric_limits<Scalar>::infinity());
-    settings.posture_weight.resolve(weight_[0], n_, zero, "posture_weight");
-    settings.posture.resolve(posture_, n_, zero, "posture");
-    settings.velocity_weight.resolve(weight_[1], n_, zero, "velocity_weight");
-    settings.acceleration_weight.resolve(weight_[2], n_, zero, "acceleration_weight");
-    settings.jerk_weight.resolve(weight_[3], n_, zero, "jerk_weight");
-    settings.position_lower.resolve(lo_[0], n_, VectorV(model_.position_lower()), "position_lower");
-    settings.position_upper.resolve(hi_[0], n_, VectorV(model_.position_upper()), "position_upper");
-    settings.velocity_limit.resolve(hi_[1], n_, VectorV(model_.velocity_limit()), "velocity_limit");
-    settings.acceleration_limit.resolve(hi_[2], n_, VectorV(model_.acceleration_limit()), "acceleration_limit");
-    settings.jerk_limit.resolve(hi_[3], n_, inf, "jerk_limit");
-    static constexpr const char* weight_names[] = {"posture_weight", "velocity_weight", "acceleration_weight",
-                                                   "jerk_weight"};
-    for (int kind = 0; kind < kNumDerivatives; ++kind)
-      for (Eigen::Index k = 0; k < n_; ++k)
-        if (!(weight_[kind][k] >= Scalar(0)) || !std::isfinite(double(weight_[kind][k])))
-          throw std::invalid_argument(std::string("PredictiveIK: setting ") + weight_names[kind] +
-                                      " must be finite and >= 0 at coordinate " + std::to_string(k));
-    for (Eigen::Index k = 0; k < n_; ++k) {
-      if (!(lo_[0][k] <= hi_[0][k]))
-        throw std::invalid_argument("PredictiveIK: position_lower > position_upper at coordinate " + std::to_string(k));
-      for (int kind = 1; kind < kNumDerivatives; ++kind)
-        if (!(hi_[kind][k] >= Scalar(0)))
-          throw std::invalid_argument("PredictiveIK: negative velocity, acceleration or jerk limit at coordinate " +
-                                      std::to_string(k));
-    }
-    for (int kind = 1; kind < kNumDerivatives; ++kind) lo_[kind] = -hi_[kind];
-    for (int kind = 0; kind < kNumDerivatives; ++kind) weighted_[kind] = (weight_[kind].array() != Scalar(0)).any();
-    for (int kind = 0; kind < kNumDerivatives; ++kind) {
-      // the static path has a row for every allowed kind (its sizes are fixed); the others only for limited kinds
-      const bool allowed = (kLimitKinds >> kind) & 1u;
-      limited_[kind] = kStatic && !kBox && allowed;  // (bounds need no fixed size)
-      for (Eigen::Index k = 0; k < n_; ++k)
-        if (std::isfinite(double(lo_[kind][k])) || std::isfinite(double(hi_[kind][k]))) {
-          if (!allowed)
-            throw std::invalid_argument(std::string("PredictiveIK: a finite ") + derivative_name(Derivative(kind)) +
-                                        " limit at coordinate " + std::to_string(k) +
-                                        ", but the task set's limit_kinds exclude that kind");
-          limited_[kind] = true;
-        }
-    }
-
-    na_ = Eigen::Index(B) * n_;
-    ns_ = eliminate_ ? 0 : Eigen::Index(P) * m_;
-    int kinds = 0;
-    for (bool l : limited_) kinds += l ? 1 : 0;
-    task_rows_ = eliminate_ ? 0 : Eigen::Index(P) * m_;
-    limit_rows_ = kBox ? 0 : Eigen::Index(P) * n_ * kinds;
-    const Eigen::Index nx = na_ + ns_, mrows = task_rows_ + limit_rows_;
-    if constexpr (QN == kDyn) {
-      problem_.resize(nx, mrows);
-      result_.resize(nx, mrows);
-      solver_.reserve(nx, mrows);
-    }
-
-    G_.setZero(Eigen::Index(P) * m_, n_);
-    b_.setZero(Eigen::Index(P) * m_);
-    lambda_rows_.resize(m_);
-    Eigen::Index row = 0;
-    tasks_.for_each([&](const auto& t) {
-      for (int c = 0; c < t.num_rows(); ++c) lambda_rows_[row++] = t.weight;
-    });
-    for (auto& O : offsets_) O.setZero(n_, P);
-    Jhat_.setZero(6, n_);
-    if (eliminate_) {
-      W_.setZero(n_, n_);
-      GL_.setZero(m_, n_);
-    }
-    res_rows_.setZero(m_);
-    slack_.setZero(Eigen::Index(P) * m_);
-    res_n_.setZero(n_);
-    state_.q.setZero(n_);
-    state_.dq.setZero(n_);
-    state_.ddq.setZero(n_);
-
-    build_constant_parts();
-  }
+  PredictiveIK(const Model& model, Param param, Tasks tasks, Settings settings = {});
 
   /// Sets the current time and state; resets the warm start.
   template <class Q, class DQ, class DDQ>
@@ -278,27 +175,7 @@ class PredictiveIK {
   }
 
   /// Builds and solves the QP at the current state; advances by dt when optimal.
-  IkStepResult<Scalar> step() {
-    IkStepResult<Scalar> out;
-    if (assemble(out.status)) {
-      solver_.settings().warm_start = warm_start_ && warm_;
-      out.status = solver_.solve(problem_, result_);
-      out.iterations = result_.iterations;
-      out.objective = result_.objective;
-      if (out.status == QpStatus::optimal && !all_finite(result_.x)) out.status = QpStatus::numerical_issue;
-    }
-    if (out.status != QpStatus::optimal) {
-      warm_ = false;
-      result_.active_bounds.setConstant(ActiveSide::inactive);
-      result_.active_rows.setConstant(ActiveSide::inactive);
-      return out;
-    }
-    warm_ = true;
-    compute_slack();
-    advance();
-    out.advanced = true;
-    return out;
-  }
+  IkStepResult<Scalar> step();
 
   const State& state() const { return state_; }
   const Param& parameterization() const { return param_; }
@@ -378,166 +255,16 @@ class PredictiveIK {
   }
 
   /// H's weight part (constant), the slack diagonal, the -I of the task rows and the limit rows of A.
-  void build_constant_parts() {
-    H0_.setZero(na_, na_);
-    for (int kind = 0; kind < kNumDerivatives; ++kind) {
-      const auto& C = map(kind).C;
-      for (int i1 = 0; i1 < B; ++i1)
-        for (int i2 = 0; i2 < B; ++i2) {
-          Scalar c(0);
-          for (int j = 0; j < P; ++j) c += C(j, i1) * C(j, i2);
-          if (c != Scalar(0)) H0_.block(i1 * n_, i2 * n_, n_, n_).diagonal() += c * weight_[kind];
-        }
-    }
-    problem_.H.setZero();
-    problem_.H.topLeftCorner(na_, na_) = H0_;
-    // one block (Euler, ExplicitNextStep, Newmark) in the slack form: H = diag(weights, lambdas), and the
-    // solver may read its diagonal only
-    problem_.hessian_diagonal = (B == 1 && !eliminate_);
-    for (int j = 0; j < P && ns_ > 0; ++j)
-      for (Eigen::Index r = 0; r < m_; ++r) problem_.H(na_ + j * m_ + r, na_ + j * m_ + r) = lambda_rows_[r];
-    problem_.A.setZero();
-    for (Eigen::Index r = task_rows_ + limit_rows_; r < problem_.A.rows(); ++r) {  // the padding row, if any
-      problem_.lA[r] = -std::numeric_limits<Scalar>::infinity();
-      problem_.uA[r] = std::numeric_limits<Scalar>::infinity();
-    }
-    for (Eigen::Index r = 0; r < task_rows_; ++r) problem_.A(r, na_ + r) = Scalar(-1);
-    Eigen::Index row = task_rows_;
-    if (!kBox)
-      for (int j = 0; j < P; ++j)
-        for (int kind = 0; kind < kNumDerivatives; ++kind) {
-          if (!limited_[kind]) continue;
-          for (Eigen::Index k = 0; k < n_; ++k, ++row)
-            for (int i = 0; i < B; ++i) problem_.A(row, i * n_ + k) = map(kind).C(j, i);
-        }
-  }
+  void build_constant_parts();
 
   /// Fills the state-dependent parts of the QP. Returns true when the QP is ready; otherwise
   /// sets `failure`: infeasible when a limit on a quantity the variables cannot change is
   /// violated, invalid_input on a non-finite state or reference.
-  bool assemble(QpStatus& failure) {
-    const Scalar inf = std::numeric_limits<Scalar>::infinity();
-    if (!all_finite(state_.q) || !all_finite(state_.dq) || !all_finite(state_.ddq)) {
-      failure = QpStatus::invalid_input;
-      return false;
-    }
-    forward_kinematics(model_, data_, state_.q, state_.dq, state_.ddq);
-    tasks_.for_each([&](auto& t) { t.start(model_, data_, state_, ref_); });
-    for (int j = 0; j < P; ++j) {
-      const InstantTimes<Scalar>& tm = param_.times[std::size_t(j)];
-      Eigen::Index row = j * m_;
-      tasks_.for_each([&](auto& t) {
-        const int c = t.num_rows();
-        t.fill(jacobian_prediction_, tm, state_.t, Jhat_, ref_, G_.middleRows(row, c), b_.segment(row, c));
-        row += c;
-      });
-      for (int kind = 0; kind < kNumDerivatives; ++kind)
-        param_.offset(Derivative(kind), j, state_.q, state_.dq, state_.ddq, offsets_[kind].col(j));
-    }
-    if (!all_finite(G_) || !all_finite(b_)) {
-      failure = QpStatus::invalid_input;
-      return false;
-    }
+  bool assemble(QpStatus& failure);
 
-    // Gradient of the weight terms.
-    auto& g = problem_.g;
-    g.setZero();
-    for (int kind = 0; kind < kNumDerivatives; ++kind) {
-      if (!weighted_[kind]) continue;  // a zero weight adds nothing
-      const auto& C = map(kind).C;
-      for (int j = 0; j < P; ++j) {
-        if (kind == 0)
-          res_n_ = weight_[0].cwiseProduct(offsets_[0].col(j) - posture_);
-        else
-          res_n_ = weight_[kind].cwiseProduct(offsets_[kind].col(j));
-        for (int i = 0; i < B; ++i)
-          if (C(j, i) != Scalar(0)) block_of(g, i, n_) += C(j, i) * res_n_;
-      }
-    }
+  void compute_slack();
 
-    // Tracking constraints: rows of A, or least-squares terms of the cost.
-    const auto& Cv = param_.velocity.C;
-    if (!eliminate_) {
-      for (int j = 0; j < P; ++j) {
-        const auto Gj = rows_of(G_, j, m_);
-        res_rows_.noalias() = product(Gj, offsets_[1].col(j));
-        for (int i = 0; i < B; ++i) problem_.A.template block<M, NV>(j * m_, i * n_, m_, n_) = Cv(j, i) * Gj;
-        segment_of(problem_.lA, j, m_) = segment_of(b_, j, m_) - res_rows_;
-        segment_of(problem_.uA, j, m_) = segment_of(problem_.lA, j, m_);
-      }
-    } else if constexpr (!kStatic || kEliminate) {  // sizes fixed for the slack form do not fit this form
-      problem_.H = H0_;
-      for (int j = 0; j < P; ++j) {
-        const auto Gj = rows_of(G_, j, m_);
-        GL_.noalias() = lambda_rows_.asDiagonal() * Gj;
-        W_.noalias() = product(Gj.transpose(), GL_);
-        res_rows_.noalias() = product(Gj, offsets_[1].col(j));
-        res_rows_ -= segment_of(b_, j, m_);
-        res_n_.noalias() = product(GL_.transpose(), res_rows_);
-        for (int i1 = 0; i1 < B; ++i1) {
-          block_of(g, i1, n_) += Cv(j, i1) * res_n_;
-          for (int i2 = 0; i2 < B; ++i2)
-            problem_.H.template block<NV, NV>(i1 * n_, i2 * n_, n_, n_) += (Cv(j, i1) * Cv(j, i2)) * W_;
-        }
-      }
-    }
-
-    // Limits.
-    problem_.lb.setConstant(-inf);
-    problem_.ub.setConstant(inf);
-    if constexpr (kBox) {
-      for (int kind = 0; kind < kNumDerivatives; ++kind) {
-        if (!limited_[kind]) continue;
-        const Scalar c = map(kind).C(0, 0);
-        for (Eigen::Index k = 0; k < n_; ++k) {
-          const Scalar d = offsets_[kind](k, 0);
-          const Scalar lo = lo_[kind][k], hi = hi_[kind][k];
-          if (c == Scalar(0)) {
-            if (d < lo - fixed_limit_tolerance_ || d > hi + fixed_limit_tolerance_) {
-              failure = QpStatus::infeasible;
-              return false;
-            }
-            continue;
-          }
-          Scalar l = (lo - d) / c, u = (hi - d) / c;
-          if (c < Scalar(0)) std::swap(l, u);
-          if (l > problem_.lb[k]) problem_.lb[k] = l;
-          if (u < problem_.ub[k]) problem_.ub[k] = u;
-        }
-      }
-      for (Eigen::Index k = 0; k < n_; ++k)
-        if (problem_.lb[k] > problem_.ub[k]) {
-          failure = QpStatus::infeasible;
-          return false;
-        }
-    } else {
-      Eigen::Index row = task_rows_;
-      for (int j = 0; j < P; ++j)
-        for (int kind = 0; kind < kNumDerivatives; ++kind) {
-          if (!limited_[kind]) continue;
-          problem_.lA.template segment<NV>(row, n_) = lo_[kind] - offsets_[kind].col(j);
-          problem_.uA.template segment<NV>(row, n_) = hi_[kind] - offsets_[kind].col(j);
-          row += n_;
-        }
-    }
-    return true;
-  }
-
-  void compute_slack() {
-    for (int j = 0; j < P; ++j) {
-      param_.evaluate(Derivative::velocity, j, result_.x.head(na_), offsets_[1].col(j), res_n_);
-      segment_of(slack_, j, m_).noalias() = product(rows_of(G_, j, m_), res_n_);
-      segment_of(slack_, j, m_) -= segment_of(b_, j, m_);
-    }
-  }
-
-  void advance() {
-    const auto alpha = result_.x.head(na_);
-    param_.evaluate(Derivative::position, 0, alpha, offsets_[0].col(0), state_.q);
-    param_.evaluate(Derivative::velocity, 0, alpha, offsets_[1].col(0), state_.dq);
-    param_.evaluate(Derivative::acceleration, 0, alpha, offsets_[2].col(0), state_.ddq);
-    state_.t += param_.dt;
-  }
+  void advance();
 
   const Model& model_;
   typename Model::Data data_;
@@ -566,6 +293,296 @@ class PredictiveIK {
   Solver solver_;
   bool warm_ = false;
 };
+
+template <IkModel Model, TrajectoryParameterization Param, class SolverArg, class Tasks>
+PredictiveIK<Model, Param, SolverArg, Tasks>::PredictiveIK(const Model& model, Param param, Tasks tasks,
+                                                           Settings settings)
+    : model_(model), data_(model), param_(std::move(param)), tasks_(model, std::move(tasks)) {
+  n_ = Eigen::Index(model_.nv());
+  if (NV != kDyn && n_ != NV) throw std::invalid_argument("PredictiveIK: model.nv() differs from Model::NV");
+  eliminate_ = settings.eliminate_slack || kEliminate;
+  if (kStatic && eliminate_ != kEliminate)
+    throw std::invalid_argument(
+        "PredictiveIK: eliminate_slack changes the QP's sizes, which are fixed for a compile-time task set: "
+        "write eliminate_slack(tasks(...)) instead of the setting");
+  jacobian_prediction_ = settings.jacobian_prediction;
+  warm_start_ = settings.warm_start;
+  fixed_limit_tolerance_ = settings.fixed_limit_tolerance;
+  m_ = 0;
+  tasks_.for_each([&](const auto& t) { m_ += t.num_rows(); });
+  if (M != kDyn && m_ != M) throw std::logic_error("PredictiveIK: task rows differ from their compile-time count");
+  // a tree computes only what the tasks need: the root paths of their
+  // frames (a humanoid's legs are skipped when the tasks are its hands)
+  if constexpr (requires(typename Model::Data & d, std::span<const std::size_t> f) { d.set_active_frames(model, f); }) {
+    std::vector<std::size_t> frames;
+    tasks_.for_each([&](const auto& t) {
+      if constexpr (requires { t.frame; }) frames.push_back(static_cast<std::size_t>(t.frame));
+    });
+    if (!frames.empty()) data_.set_active_frames(model_, frames);
+  }
+  const VectorV zero = VectorV::Zero(n_);
+  const VectorV inf = VectorV::Constant(n_, std::numeric_limits<Scalar>::infinity());
+  settings.posture_weight.resolve(weight_[0], n_, zero, "posture_weight");
+  settings.posture.resolve(posture_, n_, zero, "posture");
+  settings.velocity_weight.resolve(weight_[1], n_, zero, "velocity_weight");
+  settings.acceleration_weight.resolve(weight_[2], n_, zero, "acceleration_weight");
+  settings.jerk_weight.resolve(weight_[3], n_, zero, "jerk_weight");
+  settings.position_lower.resolve(lo_[0], n_, VectorV(model_.position_lower()), "position_lower");
+  settings.position_upper.resolve(hi_[0], n_, VectorV(model_.position_upper()), "position_upper");
+  settings.velocity_limit.resolve(hi_[1], n_, VectorV(model_.velocity_limit()), "velocity_limit");
+  settings.acceleration_limit.resolve(hi_[2], n_, VectorV(model_.acceleration_limit()), "acceleration_limit");
+  settings.jerk_limit.resolve(hi_[3], n_, inf, "jerk_limit");
+  static constexpr const char* weight_names[] = {"posture_weight", "velocity_weight", "acceleration_weight",
+                                                 "jerk_weight"};
+  for (int kind = 0; kind < kNumDerivatives; ++kind)
+    for (Eigen::Index k = 0; k < n_; ++k)
+      if (!(weight_[kind][k] >= Scalar(0)) || !std::isfinite(double(weight_[kind][k])))
+        throw std::invalid_argument(std::string("PredictiveIK: setting ") + weight_names[kind] +
+                                    " must be finite and >= 0 at coordinate " + std::to_string(k));
+  for (Eigen::Index k = 0; k < n_; ++k) {
+    if (!(lo_[0][k] <= hi_[0][k]))
+      throw std::invalid_argument("PredictiveIK: position_lower > position_upper at coordinate " + std::to_string(k));
+    for (int kind = 1; kind < kNumDerivatives; ++kind)
+      if (!(hi_[kind][k] >= Scalar(0)))
+        throw std::invalid_argument("PredictiveIK: negative velocity, acceleration or jerk limit at coordinate " +
+                                    std::to_string(k));
+  }
+  for (int kind = 1; kind < kNumDerivatives; ++kind) lo_[kind] = -hi_[kind];
+  for (int kind = 0; kind < kNumDerivatives; ++kind) weighted_[kind] = (weight_[kind].array() != Scalar(0)).any();
+  for (int kind = 0; kind < kNumDerivatives; ++kind) {
+    // the static path has a row for every allowed kind (its sizes are fixed); the others only for limited kinds
+    const bool allowed = (kLimitKinds >> kind) & 1u;
+    limited_[kind] = kStatic && !kBox && allowed;  // (bounds need no fixed size)
+    for (Eigen::Index k = 0; k < n_; ++k)
+      if (std::isfinite(double(lo_[kind][k])) || std::isfinite(double(hi_[kind][k]))) {
+        if (!allowed)
+          throw std::invalid_argument(std::string("PredictiveIK: a finite ") + derivative_name(Derivative(kind)) +
+                                      " limit at coordinate " + std::to_string(k) +
+                                      ", but the task set's limit_kinds exclude that kind");
+        limited_[kind] = true;
+      }
+  }
+
+  na_ = Eigen::Index(B) * n_;
+  ns_ = eliminate_ ? 0 : Eigen::Index(P) * m_;
+  int kinds = 0;
+  for (bool l : limited_) kinds += l ? 1 : 0;
+  task_rows_ = eliminate_ ? 0 : Eigen::Index(P) * m_;
+  limit_rows_ = kBox ? 0 : Eigen::Index(P) * n_ * kinds;
+  const Eigen::Index nx = na_ + ns_, mrows = task_rows_ + limit_rows_;
+  if constexpr (QN == kDyn) {
+    problem_.resize(nx, mrows);
+    result_.resize(nx, mrows);
+    solver_.reserve(nx, mrows);
+  }
+
+  G_.setZero(Eigen::Index(P) * m_, n_);
+  b_.setZero(Eigen::Index(P) * m_);
+  lambda_rows_.resize(m_);
+  Eigen::Index row = 0;
+  tasks_.for_each([&](const auto& t) {
+    for (int c = 0; c < t.num_rows(); ++c) lambda_rows_[row++] = t.weight;
+  });
+  for (auto& O : offsets_) O.setZero(n_, P);
+  Jhat_.setZero(6, n_);
+  if (eliminate_) {
+    W_.setZero(n_, n_);
+    GL_.setZero(m_, n_);
+  }
+  res_rows_.setZero(m_);
+  slack_.setZero(Eigen::Index(P) * m_);
+  res_n_.setZero(n_);
+  state_.q.setZero(n_);
+  state_.dq.setZero(n_);
+  state_.ddq.setZero(n_);
+
+  build_constant_parts();
+}
+
+template <IkModel Model, TrajectoryParameterization Param, class SolverArg, class Tasks>
+auto PredictiveIK<Model, Param, SolverArg, Tasks>::step() -> IkStepResult<Scalar> {
+  IkStepResult<Scalar> out;
+  if (assemble(out.status)) {
+    solver_.settings().warm_start = warm_start_ && warm_;
+    out.status = solver_.solve(problem_, result_);
+    out.iterations = result_.iterations;
+    out.objective = result_.objective;
+    if (out.status == QpStatus::optimal && !all_finite(result_.x)) out.status = QpStatus::numerical_issue;
+  }
+  if (out.status != QpStatus::optimal) {
+    warm_ = false;
+    result_.active_bounds.setConstant(ActiveSide::inactive);
+    result_.active_rows.setConstant(ActiveSide::inactive);
+    return out;
+  }
+  warm_ = true;
+  compute_slack();
+  advance();
+  out.advanced = true;
+  return out;
+}
+
+template <IkModel Model, TrajectoryParameterization Param, class SolverArg, class Tasks>
+void PredictiveIK<Model, Param, SolverArg, Tasks>::build_constant_parts() {
+  H0_.setZero(na_, na_);
+  for (int kind = 0; kind < kNumDerivatives; ++kind) {
+    const auto& C = map(kind).C;
+    for (int i1 = 0; i1 < B; ++i1)
+      for (int i2 = 0; i2 < B; ++i2) {
+        Scalar c(0);
+        for (int j = 0; j < P; ++j) c += C(j, i1) * C(j, i2);
+        if (c != Scalar(0)) H0_.block(i1 * n_, i2 * n_, n_, n_).diagonal() += c * weight_[kind];
+      }
+  }
+  problem_.H.setZero();
+  problem_.H.topLeftCorner(na_, na_) = H0_;
+  // one block (Euler, ExplicitNextStep, Newmark) in the slack form: H = diag(weights, lambdas), and the
+  // solver may read its diagonal only
+  problem_.hessian_diagonal = (B == 1 && !eliminate_);
+  for (int j = 0; j < P && ns_ > 0; ++j)
+    for (Eigen::Index r = 0; r < m_; ++r) problem_.H(na_ + j * m_ + r, na_ + j * m_ + r) = lambda_rows_[r];
+  problem_.A.setZero();
+  for (Eigen::Index r = task_rows_ + limit_rows_; r < problem_.A.rows(); ++r) {  // the padding row, if any
+    problem_.lA[r] = -std::numeric_limits<Scalar>::infinity();
+    problem_.uA[r] = std::numeric_limits<Scalar>::infinity();
+  }
+  for (Eigen::Index r = 0; r < task_rows_; ++r) problem_.A(r, na_ + r) = Scalar(-1);
+  Eigen::Index row = task_rows_;
+  if (!kBox)
+    for (int j = 0; j < P; ++j)
+      for (int kind = 0; kind < kNumDerivatives; ++kind) {
+        if (!limited_[kind]) continue;
+        for (Eigen::Index k = 0; k < n_; ++k, ++row)
+          for (int i = 0; i < B; ++i) problem_.A(row, i * n_ + k) = map(kind).C(j, i);
+      }
+}
+
+template <IkModel Model, TrajectoryParameterization Param, class SolverArg, class Tasks>
+bool PredictiveIK<Model, Param, SolverArg, Tasks>::assemble(QpStatus& failure) {
+  const Scalar inf = std::numeric_limits<Scalar>::infinity();
+  if (!all_finite(state_.q) || !all_finite(state_.dq) || !all_finite(state_.ddq)) {
+    failure = QpStatus::invalid_input;
+    return false;
+  }
+  forward_kinematics(model_, data_, state_.q, state_.dq, state_.ddq);
+  tasks_.for_each([&](auto& t) { t.start(model_, data_, state_, ref_); });
+  for (int j = 0; j < P; ++j) {
+    const InstantTimes<Scalar>& tm = param_.times[std::size_t(j)];
+    Eigen::Index row = j * m_;
+    tasks_.for_each([&](auto& t) {
+      const int c = t.num_rows();
+      t.fill(jacobian_prediction_, tm, state_.t, Jhat_, ref_, G_.middleRows(row, c), b_.segment(row, c));
+      row += c;
+    });
+    for (int kind = 0; kind < kNumDerivatives; ++kind)
+      param_.offset(Derivative(kind), j, state_.q, state_.dq, state_.ddq, offsets_[kind].col(j));
+  }
+  if (!all_finite(G_) || !all_finite(b_)) {
+    failure = QpStatus::invalid_input;
+    return false;
+  }
+
+  // Gradient of the weight terms.
+  auto& g = problem_.g;
+  g.setZero();
+  for (int kind = 0; kind < kNumDerivatives; ++kind) {
+    if (!weighted_[kind]) continue;  // a zero weight adds nothing
+    const auto& C = map(kind).C;
+    for (int j = 0; j < P; ++j) {
+      if (kind == 0)
+        res_n_ = weight_[0].cwiseProduct(offsets_[0].col(j) - posture_);
+      else
+        res_n_ = weight_[kind].cwiseProduct(offsets_[kind].col(j));
+      for (int i = 0; i < B; ++i)
+        if (C(j, i) != Scalar(0)) block_of(g, i, n_) += C(j, i) * res_n_;
+    }
+  }
+
+  // Tracking constraints: rows of A, or least-squares terms of the cost.
+  const auto& Cv = param_.velocity.C;
+  if (!eliminate_) {
+    for (int j = 0; j < P; ++j) {
+      const auto Gj = rows_of(G_, j, m_);
+      res_rows_.noalias() = product(Gj, offsets_[1].col(j));
+      for (int i = 0; i < B; ++i) problem_.A.template block<M, NV>(j * m_, i * n_, m_, n_) = Cv(j, i) * Gj;
+      segment_of(problem_.lA, j, m_) = segment_of(b_, j, m_) - res_rows_;
+      segment_of(problem_.uA, j, m_) = segment_of(problem_.lA, j, m_);
+    }
+  } else if constexpr (!kStatic || kEliminate) {  // sizes fixed for the slack form do not fit this form
+    problem_.H = H0_;
+    for (int j = 0; j < P; ++j) {
+      const auto Gj = rows_of(G_, j, m_);
+      GL_.noalias() = lambda_rows_.asDiagonal() * Gj;
+      W_.noalias() = product(Gj.transpose(), GL_);
+      res_rows_.noalias() = product(Gj, offsets_[1].col(j));
+      res_rows_ -= segment_of(b_, j, m_);
+      res_n_.noalias() = product(GL_.transpose(), res_rows_);
+      for (int i1 = 0; i1 < B; ++i1) {
+        block_of(g, i1, n_) += Cv(j, i1) * res_n_;
+        for (int i2 = 0; i2 < B; ++i2)
+          problem_.H.template block<NV, NV>(i1 * n_, i2 * n_, n_, n_) += (Cv(j, i1) * Cv(j, i2)) * W_;
+      }
+    }
+  }
+
+  // Limits.
+  problem_.lb.setConstant(-inf);
+  problem_.ub.setConstant(inf);
+  if constexpr (kBox) {
+    for (int kind = 0; kind < kNumDerivatives; ++kind) {
+      if (!limited_[kind]) continue;
+      const Scalar c = map(kind).C(0, 0);
+      for (Eigen::Index k = 0; k < n_; ++k) {
+        const Scalar d = offsets_[kind](k, 0);
+        const Scalar lo = lo_[kind][k], hi = hi_[kind][k];
+        if (c == Scalar(0)) {
+          if (d < lo - fixed_limit_tolerance_ || d > hi + fixed_limit_tolerance_) {
+            failure = QpStatus::infeasible;
+            return false;
+          }
+          continue;
+        }
+        Scalar l = (lo - d) / c, u = (hi - d) / c;
+        if (c < Scalar(0)) std::swap(l, u);
+        if (l > problem_.lb[k]) problem_.lb[k] = l;
+        if (u < problem_.ub[k]) problem_.ub[k] = u;
+      }
+    }
+    for (Eigen::Index k = 0; k < n_; ++k)
+      if (problem_.lb[k] > problem_.ub[k]) {
+        failure = QpStatus::infeasible;
+        return false;
+      }
+  } else {
+    Eigen::Index row = task_rows_;
+    for (int j = 0; j < P; ++j)
+      for (int kind = 0; kind < kNumDerivatives; ++kind) {
+        if (!limited_[kind]) continue;
+        problem_.lA.template segment<NV>(row, n_) = lo_[kind] - offsets_[kind].col(j);
+        problem_.uA.template segment<NV>(row, n_) = hi_[kind] - offsets_[kind].col(j);
+        row += n_;
+      }
+  }
+  return true;
+}
+
+template <IkModel Model, TrajectoryParameterization Param, class SolverArg, class Tasks>
+void PredictiveIK<Model, Param, SolverArg, Tasks>::compute_slack() {
+  for (int j = 0; j < P; ++j) {
+    param_.evaluate(Derivative::velocity, j, result_.x.head(na_), offsets_[1].col(j), res_n_);
+    segment_of(slack_, j, m_).noalias() = product(rows_of(G_, j, m_), res_n_);
+    segment_of(slack_, j, m_) -= segment_of(b_, j, m_);
+  }
+}
+
+template <IkModel Model, TrajectoryParameterization Param, class SolverArg, class Tasks>
+void PredictiveIK<Model, Param, SolverArg, Tasks>::advance() {
+  const auto alpha = result_.x.head(na_);
+  param_.evaluate(Derivative::position, 0, alpha, offsets_[0].col(0), state_.q);
+  param_.evaluate(Derivative::velocity, 0, alpha, offsets_[1].col(0), state_.dq);
+  param_.evaluate(Derivative::acceleration, 0, alpha, offsets_[2].col(0), state_.ddq);
+  state_.t += param_.dt;
+}
 
 template <class Model, class Param, class... Ts>
 PredictiveIK(const Model&, Param, TaskSet<Ts...>, IkSettings<typename Model::Scalar, Model::NV>)
