@@ -294,6 +294,9 @@ class PredictiveIK {
   bool warm_ = false;
 };
 
+// Members with a body of any size are defined here, outside the class (not inline): g++ at -O2 compiles an
+// inline member in every file that calls it, even for a class declared `extern template` (end of this
+// file); defined here, the instantiations libpredik holds are compiled once, there.
 template <IkModel Model, TrajectoryParameterization Param, class SolverArg, class Tasks>
 PredictiveIK<Model, Param, SolverArg, Tasks>::PredictiveIK(const Model& model, Param param, Tasks tasks,
                                                            Settings settings)

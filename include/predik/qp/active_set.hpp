@@ -132,6 +132,9 @@ class ActiveSetSolver {
   Problem scaled_;  // the equilibrated problem (badly scaled H only)
 };
 
+// Members with a body of any size are defined here, outside the class (not inline): g++ at -O2 compiles an
+// inline member in every file that calls it, even for a class declared `extern template` (end of this
+// file); defined here, the instantiations libpredik holds are compiled once, there.
 template <class Scalar_, int N_, int M_>
 void ActiveSetSolver<Scalar_, N_, M_>::reserve(Eigen::Index n, Eigen::Index m) {
   if (n <= cap_n_ && m <= cap_m_) return;

@@ -121,6 +121,9 @@ class NloptSlsqpSolver {
   std::vector<Eigen::Index> eq_, lo_, hi_;
 };
 
+// Members with a body of any size are defined here, outside the class (not inline): g++ at -O2 compiles an
+// inline member in every file that calls it, even for a class declared `extern template` (end of this
+// file); defined here, the instantiations libpredik holds are compiled once, there.
 template <class Scalar_, int N_, int M_>
 QpStatus NloptSlsqpSolver<Scalar_, N_, M_>::solve(const Problem& p, Result& res) {
   const Eigen::Index n = p.num_variables(), m = p.num_rows();
