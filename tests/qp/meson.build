@@ -8,7 +8,7 @@ test('qp_nomalloc', test_qp_nomalloc, suite: 'qp')
 # the warm-start fast path (guess and verify) against cold solves
 # (the tests that solve with ActiveSetSolver<double> link the compiled part, predik/config.hpp;
 # the no-allocation test stays header-only: Eigen's malloc check is compiled into the code it watches)
-test_qp_guess = executable('test_qp_guess', 'test_qp_warm_guess.cpp',
+test_qp_guess = executable('test_qp_guess', 'test_qp_warm_guess.cpp', 'test_qp_cold_guess.cpp',
   link_with: test_main, dependencies: [test_deps, predik_lib_dep], cpp_args: test_args)
 test('qp_guess', test_qp_guess, suite: 'qp', timeout: 300)
 

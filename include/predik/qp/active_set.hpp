@@ -46,8 +46,11 @@ struct ActiveSetInfo {
   double rho = 0.0;             ///< proximal weight used (0 when H is positive definite)
   bool factor_reused = false;   ///< Cholesky factor reused from the previous solve
   bool guess_verified = false;  ///< warm start: the previous working set satisfied KKT directly (0 iterations)
-  bool qr_method = false;       ///< the Q R form decided (proximal path, or the Gram method was not optimal)
-  bool equilibrated = false;    ///< H's diagonal spread over equilibrate_ratio: solved as D H D (D = diag(H)^{-1/2})
+  /// cold start: the equalities, or the sides the equality-constrained minimizer violates, satisfied KKT
+  /// directly (0 iterations; ActiveSetSolver::set_cold_guess)
+  bool cold_guess_verified = false;
+  bool qr_method = false;     ///< the Q R form decided (proximal path, or the Gram method was not optimal)
+  bool equilibrated = false;  ///< H's diagonal spread over equilibrate_ratio: solved as D H D (D = diag(H)^{-1/2})
   /// Why the solve ended numerical_issue (empty otherwise); a string literal.
   const char* reason = "";
 };
@@ -69,6 +72,11 @@ class ActiveSetSolver {
   QpSettings& settings() { return settings_; }
   const QpSettings& settings() const { return settings_; }
   const ActiveSetInfo& info() const { return info_; }
+  /// Cold starts (no warm start, H positive definite) first try the working set of the equalities and
+  /// then the sides that its minimizer violates, each accepted only when KKT holds (docs/qp.md, "Cold
+  /// guess"); otherwise the dual method decides from an empty working set. On by default.
+  void set_cold_guess(bool on) { cold_guess_ = on; }
+  bool cold_guess() const { return cold_guess_; }
 
   /// Sizes the workspace for n variables and m rows; afterwards solve() does not
   /// allocate for problems of at most this size.
@@ -121,6 +129,7 @@ class ActiveSetSolver {
   }
 
   QpSettings settings_{};
+  bool cold_guess_ = true;
   ActiveSetInfo info_{};
   Eigen::Index cap_n_ = -1, cap_m_ = -1;
   detail::HessianFactor<Scalar, N> factor_;
@@ -223,6 +232,11 @@ QpStatus ActiveSetSolver<Scalar_, N_, M_>::solve_core(const Problem& p, Result& 
   const bool warm = settings_.warm_start && ws_valid(res, n, m);
   if (warm && definite && guess_.verify(p, factor_, settings_, res)) {
     info_.guess_verified = true;
+    info_.outer_iterations = 1;
+    return res.status;
+  }
+  if (!warm && definite && cold_guess_ && guess_.cold(p, factor_, settings_, res)) {
+    info_.cold_guess_verified = true;
     info_.outer_iterations = 1;
     return res.status;
   }

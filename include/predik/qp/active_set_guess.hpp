@@ -72,6 +72,7 @@ class WarmGuess {
   /// plus O(|F|^3) for the Cholesky of H_FF otherwise.
   bool verify(const Problem& p, const HessianFactor<Scalar, N>& hf, const QpSettings& s, Result& res) {
     tol_ = Scalar(s.tolerance);
+    point_ = false;
     n_ = p.num_variables();
     m_ = p.num_rows();
     using std::abs;
@@ -126,6 +127,7 @@ class WarmGuess {
       return false;
     }
     if (!schur(kr)) return false;
+    point_ = true;  // x_ below is the minimizer over W
     if (hf.diag) {
       // x_F = K^{-T} (v - V y) with K^{-1} = diag(dm): x_ is zero on F, dm zero on B
       z_.head(n) = v_.head(n);
@@ -230,6 +232,50 @@ class WarmGuess {
     res.iterations = 0;
     res.status = QpStatus::optimal;
     return true;
+  }
+
+  /// Cold start ("clip and verify"): the working set of the equalities alone is verified
+  /// first (the equality-constrained minimizer is optimal when it violates nothing); if its
+  /// minimizer violates bounds or rows, the sides it violates join W and that working set
+  /// is verified. True when one of them satisfies KKT (res written as by verify); otherwise
+  /// false with every side of res inactive (the dual method then starts cold). Costs at most
+  /// two verify passes and one product A x.
+  bool cold(const Problem& p, const HessianFactor<Scalar, N>& hf, const QpSettings& s, Result& res) {
+    res.active_bounds.setConstant(ActiveSide::inactive);
+    res.active_rows.setConstant(ActiveSide::inactive);
+    if (verify(p, hf, s, res)) return true;
+    if (!point_) return false;
+    const Eigen::Index n = n_, m = m_;
+    bool any = false;
+    for (Eigen::Index i = 0; i < n; ++i) {
+      const Scalar xi = x_(i), l = p.lb(i), u = p.ub(i);
+      if (l == u) continue;
+      if (xi - l < -feas_tol(l)) {
+        res.active_bounds(i) = ActiveSide::lower;
+        any = true;
+      } else if (u - xi < -feas_tol(u)) {
+        res.active_bounds(i) = ActiveSide::upper;
+        any = true;
+      }
+    }
+    if (m > 0) {
+      ax_.head(m).noalias() = p.A * x_.head(n);
+      for (Eigen::Index j = 0; j < m; ++j) {
+        const Scalar ax = ax_(j), l = p.lA(j), u = p.uA(j);
+        if (l == u) continue;
+        if (ax - l < -feas_tol(l)) {
+          res.active_rows(j) = ActiveSide::lower;
+          any = true;
+        } else if (u - ax < -feas_tol(u)) {
+          res.active_rows(j) = ActiveSide::upper;
+          any = true;
+        }
+      }
+    }
+    if (any && verify(p, hf, s, res)) return true;
+    res.active_bounds.setConstant(ActiveSide::inactive);
+    res.active_rows.setConstant(ActiveSide::inactive);
+    return false;
   }
 
  private:
@@ -413,6 +459,7 @@ class WarmGuess {
   VecN kinv_;            // 1 / diagonal of Kf_
   VecN sd_, sinv_;       // D of the Schur complement's factor C D C^T, and 1 / D
   bool k_is_l_ = false;  // the factor of H_FF is the solver's L (no variable fixed), not Kf_
+  bool point_ = false;   // the last verify computed x_ (the minimizer over its W) before deciding
   MatNN V_, S_;
 };
 
