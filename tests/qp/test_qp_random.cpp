@@ -8,6 +8,7 @@
 #include <random>
 
 #include "predik/qp/active_set.hpp"
+#include "qp_fixed_solver.hpp"
 #include "predik/qp/nlopt_slsqp.hpp"
 #include "qp_test_support.hpp"
 

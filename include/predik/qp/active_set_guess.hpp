@@ -235,21 +235,31 @@ class WarmGuess {
   }
 
   /// Cold start ("clip and verify"): the working set of the equalities alone is verified
-  /// first (the equality-constrained minimizer is optimal when it violates nothing); if its
-  /// minimizer violates bounds or rows, the sides it violates join W and that working set
-  /// is verified. True when one of them satisfies KKT (res written as by verify); otherwise
-  /// false with every side of res inactive (the dual method then starts cold). Costs at most
-  /// two verify passes and one product A x.
+  /// first (the equality-constrained minimizer is optimal when it violates nothing); while
+  /// the minimizer violates bounds or rows, the sides it violates join W and that working
+  /// set is verified (at most cold_guess_rounds working sets). True when one satisfies KKT
+  /// (res written as by verify); otherwise false with every side of res inactive (the dual
+  /// method then starts cold). Costs at most cold_guess_rounds verify passes and products A x.
   bool cold(const Problem& p, const HessianFactor<Scalar, N>& hf, const QpSettings& s, Result& res) {
     res.active_bounds.setConstant(ActiveSide::inactive);
     res.active_rows.setConstant(ActiveSide::inactive);
-    if (verify(p, hf, s, res)) return true;
-    if (!point_) return false;
+    for (int round = 0; round < tn::cold_guess_rounds; ++round) {
+      if (verify(p, hf, s, res)) return true;
+      if (!point_ || !add_violated(p, res)) break;
+    }
+    res.active_bounds.setConstant(ActiveSide::inactive);
+    res.active_rows.setConstant(ActiveSide::inactive);
+    return false;
+  }
+
+ private:
+  /// Marks in res the bound and row sides that x_ (the last minimizer) violates; false when none.
+  bool add_violated(const Problem& p, Result& res) {
     const Eigen::Index n = n_, m = m_;
     bool any = false;
     for (Eigen::Index i = 0; i < n; ++i) {
       const Scalar xi = x_(i), l = p.lb(i), u = p.ub(i);
-      if (l == u) continue;
+      if (l == u || res.active_bounds(i) != ActiveSide::inactive) continue;
       if (xi - l < -feas_tol(l)) {
         res.active_bounds(i) = ActiveSide::lower;
         any = true;
@@ -262,7 +272,7 @@ class WarmGuess {
       ax_.head(m).noalias() = p.A * x_.head(n);
       for (Eigen::Index j = 0; j < m; ++j) {
         const Scalar ax = ax_(j), l = p.lA(j), u = p.uA(j);
-        if (l == u) continue;
+        if (l == u || res.active_rows(j) != ActiveSide::inactive) continue;
         if (ax - l < -feas_tol(l)) {
           res.active_rows(j) = ActiveSide::lower;
           any = true;
@@ -272,13 +282,9 @@ class WarmGuess {
         }
       }
     }
-    if (any && verify(p, hf, s, res)) return true;
-    res.active_bounds.setConstant(ActiveSide::inactive);
-    res.active_rows.setConstant(ActiveSide::inactive);
-    return false;
+    return any;
   }
 
- private:
   /// Diagonal H on full-length vectors, masked by dm = 1 / L_ii on F and 0 on B (no gather):
   /// v = K^{-1} c with c = -g on F (H_FB = 0), e = t_W - A_WB x_B (x_ is zero on F), and
   /// V = K^{-1} A_WF^T (column r of V_ for row r of W, zero on B).

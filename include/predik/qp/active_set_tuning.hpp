@@ -55,6 +55,9 @@ inline constexpr double guess_pivot = 1e-12;
 inline constexpr double guess_stationarity = 0.1;
 /// Multipliers of the guessed inequalities must have the right sign to guess_sign * (1 + |y|).
 inline constexpr double guess_sign = 1e-13;
+/// Cold guess: working sets tried at most (the equalities, then each time the sides the last
+/// minimizer violates added to the previous ones) before the dual method takes over.
+inline constexpr int cold_guess_rounds = 4;
 
 // --- kernel lengths ------------------------------------------------------------------------
 /// Rows of the Gram factor up to this length are solved in plain loops (the IK's working sets),
