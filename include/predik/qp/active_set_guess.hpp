@@ -59,7 +59,7 @@ class WarmGuess {
   /// equality-constrained QP of W over the free variables F directly:
   ///   H_FF x_F + A_WF^T y = c := -(g_F + H_FB x_B),   A_WF x_F = e := t_W - A_WB x_B,
   /// with H_FF = K K^T (Cholesky; K = the diagonal of L when H is diagonal),
-  /// V = K^{-1} A_WF^T, the Schur complement S = V^T V = C C^T (Cholesky),
+  /// V = K^{-1} A_WF^T, the Schur complement S = V^T V = C D C^T (unit lower C),
   ///   S y = V^T K^{-1} c - e,   K^T x_F = K^{-1} c - V y,
   /// and the bound multipliers from stationarity, y_B = -(H x + g + A^T y)_B.
   /// The point is accepted only if it satisfies the KKT conditions: every bound and
