@@ -121,6 +121,7 @@ class WarmGuess {
       bw_(kr) = st == -1 ? u : l;  // t_j
       ++kr;
     }
+    kr_ = kr;
     if (hf.diag) {
       solve_diagonal(p, hf, nb, kr);
     } else if (!solve_dense(p, hf, f, nb, kr)) {
@@ -235,8 +236,9 @@ class WarmGuess {
   }
 
   /// Cold start ("clip and verify"): the working set of the equalities alone is verified
-  /// first (the equality-constrained minimizer is optimal when it violates nothing); while
-  /// the minimizer violates bounds or rows, the sides it violates join W and that working
+  /// first (the equality-constrained minimizer is optimal when it violates nothing); then, in
+  /// the manner of block principal pivoting, the sides the last minimizer violates join W and
+  /// the inequalities of W whose multipliers have the wrong sign leave it, and that working
   /// set is verified (at most cold_guess_rounds working sets). True when one satisfies KKT
   /// (res written as by verify); otherwise false with every side of res inactive (the dual
   /// method then starts cold). Costs at most cold_guess_rounds verify passes and products A x.
@@ -245,7 +247,14 @@ class WarmGuess {
     res.active_rows.setConstant(ActiveSide::inactive);
     for (int round = 0; round < tn::cold_guess_rounds; ++round) {
       if (verify(p, hf, s, res)) return true;
-      if (!point_ || !add_violated(p, res)) break;
+      if (!point_) break;
+      // with a dense H every later working set factors its H_FF anew (O(|F|^3)): small n only
+      if (!hf.diag && n_ > Eigen::Index(tn::cold_guess_dense_n)) break;
+      // block pivoting: the violated sides join W and the sides of W with a multiplier of the
+      // wrong sign leave it, in one exchange
+      const bool added = add_violated(p, res);
+      const bool dropped = drop_wrong_sign(p, hf, res);
+      if (!added && !dropped) break;
     }
     res.active_bounds.setConstant(ActiveSide::inactive);
     res.active_rows.setConstant(ActiveSide::inactive);
@@ -253,6 +262,41 @@ class WarmGuess {
   }
 
  private:
+  /// Marks inactive in res the inequality sides of the last W whose multiplier at its minimizer has
+  /// the wrong sign (as verify's test); false when none.
+  bool drop_wrong_sign(const Problem& p, const HessianFactor<Scalar, N>& hf, Result& res) {
+    const Eigen::Index n = n_, m = m_;
+    const Eigen::Index kr = kr_;
+    for (Eigen::Index j = 0; j < m; ++j) yrow_(j) = Scalar(0);
+    for (Eigen::Index r = 0; r < kr; ++r) yrow_(wrow_(r)) = r_(r);
+    if (m > 0)
+      e1_.head(n).noalias() = p.A.transpose() * yrow_.head(m);
+    else
+      e1_.head(n).setZero();
+    if (hf.diag)
+      dx_.head(n) = p.H.diagonal().cwiseProduct(x_.head(n));
+    else
+      dx_.head(n).noalias() = p.H * x_.head(n);
+    w_.head(n) = dx_.head(n) + p.g + e1_.head(n);
+    Scalar umax(0);
+    for (Eigen::Index i = 0; i < n; ++i)
+      if (fix_(i) == 1 || fix_(i) == -1) umax = std::max(umax, Scalar(std::abs(w_(i))));
+    for (Eigen::Index r = 0; r < kr; ++r) umax = std::max(umax, Scalar(std::abs(r_(r))));
+    const Scalar utol = Scalar(tn::guess_sign) * (Scalar(1) + umax);
+    bool any = false;
+    for (Eigen::Index i = 0; i < n; ++i)
+      if ((fix_(i) == 1 && w_(i) < -utol) || (fix_(i) == -1 && w_(i) > utol)) {
+        res.active_bounds(i) = ActiveSide::inactive;
+        any = true;
+      }
+    for (Eigen::Index r = 0; r < kr; ++r)
+      if ((act_side_(r) == 1 && r_(r) > utol) || (act_side_(r) == -1 && r_(r) < -utol)) {
+        res.active_rows(wrow_(r)) = ActiveSide::inactive;
+        any = true;
+      }
+    return any;
+  }
+
   /// Marks in res the bound and row sides that x_ (the last minimizer) violates; false when none.
   bool add_violated(const Problem& p, Result& res) {
     const Eigen::Index n = n_, m = m_;
@@ -466,6 +510,7 @@ class WarmGuess {
   VecN sd_, sinv_;       // D of the Schur complement's factor C D C^T, and 1 / D
   bool k_is_l_ = false;  // the factor of H_FF is the solver's L (no variable fixed), not Kf_
   bool point_ = false;   // the last verify computed x_ (the minimizer over its W) before deciding
+  Eigen::Index kr_ = 0;  // rows of the last W
   MatNN V_, S_;
 };
 

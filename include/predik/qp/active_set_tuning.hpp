@@ -56,8 +56,11 @@ inline constexpr double guess_stationarity = 0.1;
 /// Multipliers of the guessed inequalities must have the right sign to guess_sign * (1 + |y|).
 inline constexpr double guess_sign = 1e-13;
 /// Cold guess: working sets tried at most (the equalities, then each time the sides the last
-/// minimizer violates added to the previous ones) before the dual method takes over.
-inline constexpr int cold_guess_rounds = 4;
+/// minimizer violates added and the wrong-signed ones dropped) before the dual method takes over.
+inline constexpr int cold_guess_rounds = 6;
+/// Cold guess with a dense H: working sets after the first (which reuses the factor of H) only up
+/// to this many variables, since each factors its H_FF anew.
+inline constexpr int cold_guess_dense_n = 16;
 
 // --- kernel lengths ------------------------------------------------------------------------
 /// Rows of the Gram factor up to this length are solved in plain loops (the IK's working sets),
