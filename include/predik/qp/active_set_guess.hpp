@@ -8,6 +8,7 @@
 #include <Eigen/Core>
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <limits>
 
 #include "predik/qp/active_set_factor.hpp"
@@ -245,6 +246,8 @@ class WarmGuess {
   bool cold(const Problem& p, const HessianFactor<Scalar, N>& hf, const QpSettings& s, Result& res) {
     res.active_bounds.setConstant(ActiveSide::inactive);
     res.active_rows.setConstant(ActiveSide::inactive);
+    // the working sets of the last two rounds: an exchange that returns to one of them cycles
+    std::uint64_t seen[2] = {signature(res), signature(res)};
     for (int round = 0; round < tn::cold_guess_rounds; ++round) {
       if (verify(p, hf, s, res)) return true;
       if (!point_) break;
@@ -255,6 +258,9 @@ class WarmGuess {
       const bool added = add_violated(p, res);
       const bool dropped = drop_wrong_sign(p, hf, res);
       if (!added && !dropped) break;
+      const std::uint64_t sig = signature(res);
+      if (sig == seen[0] || sig == seen[1]) break;
+      seen[round & 1] = sig;
     }
     res.active_bounds.setConstant(ActiveSide::inactive);
     res.active_rows.setConstant(ActiveSide::inactive);
@@ -262,6 +268,21 @@ class WarmGuess {
   }
 
  private:
+  /// A hash of the working set marked in res (FNV-1a over the active sides).
+  static std::uint64_t signature(const Result& res) {
+    std::uint64_t h = 14695981039346656037ull;
+    auto mix = [&h](std::uint64_t v) {
+      h ^= v;
+      h *= 1099511628211ull;
+    };
+    for (Eigen::Index i = 0; i < res.active_bounds.size(); ++i)
+      if (res.active_bounds(i) != ActiveSide::inactive) mix(std::uint64_t(i) * 4 + std::uint64_t(res.active_bounds(i)));
+    for (Eigen::Index j = 0; j < res.active_rows.size(); ++j)
+      if (res.active_rows(j) != ActiveSide::inactive)
+        mix((std::uint64_t(j) * 4 + std::uint64_t(res.active_rows(j))) ^ 0x9e3779b97f4a7c15ull);
+    return h;
+  }
+
   /// Marks inactive in res the inequality sides of the last W whose multiplier at its minimizer has
   /// the wrong sign (as verify's test); false when none.
   bool drop_wrong_sign(const Problem& p, const HessianFactor<Scalar, N>& hf, Result& res) {
