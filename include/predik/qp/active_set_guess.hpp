@@ -322,30 +322,21 @@ class WarmGuess {
   bool add_violated(const Problem& p, Result& res) {
     const Eigen::Index n = n_, m = m_;
     bool any = false;
-    for (Eigen::Index i = 0; i < n; ++i) {
-      const Scalar xi = x_(i), l = p.lb(i), u = p.ub(i);
-      if (l == u || res.active_bounds(i) != ActiveSide::inactive) continue;
-      if (xi - l < -feas_tol(l)) {
-        res.active_bounds(i) = ActiveSide::lower;
-        any = true;
-      } else if (u - xi < -feas_tol(u)) {
-        res.active_bounds(i) = ActiveSide::upper;
-        any = true;
-      }
-    }
+    // an inequality side not yet in W that v violates joins it
+    auto mark = [&](Scalar v, Scalar l, Scalar u, ActiveSide& side) {
+      if (l == u || side != ActiveSide::inactive) return;
+      if (v - l < -feas_tol(l))
+        side = ActiveSide::lower;
+      else if (u - v < -feas_tol(u))
+        side = ActiveSide::upper;
+      else
+        return;
+      any = true;
+    };
+    for (Eigen::Index i = 0; i < n; ++i) mark(x_(i), p.lb(i), p.ub(i), res.active_bounds(i));
     if (m > 0) {
       ax_.head(m).noalias() = p.A * x_.head(n);
-      for (Eigen::Index j = 0; j < m; ++j) {
-        const Scalar ax = ax_(j), l = p.lA(j), u = p.uA(j);
-        if (l == u || res.active_rows(j) != ActiveSide::inactive) continue;
-        if (ax - l < -feas_tol(l)) {
-          res.active_rows(j) = ActiveSide::lower;
-          any = true;
-        } else if (u - ax < -feas_tol(u)) {
-          res.active_rows(j) = ActiveSide::upper;
-          any = true;
-        }
-      }
+      for (Eigen::Index j = 0; j < m; ++j) mark(ax_(j), p.lA(j), p.uA(j), res.active_rows(j));
     }
     return any;
   }
