@@ -176,19 +176,7 @@ class WarmGuess {
     }
     // --- stationarity: w = H x + g + A_W^T y (in w_; A_W^T y in e1_, H x in dx_);
     //     y_B = -w_B, the residual is w_F ---
-    if (m > 0) {
-      yrow_.head(m).setZero();
-      for (Eigen::Index r = 0; r < kr; ++r) yrow_(wrow_(r)) = r_(r);
-      e1_.head(n).noalias() = p.A.transpose() * yrow_.head(m);
-    } else {
-      e1_.head(n).setZero();
-    }
-    if (hf.diag) {
-      dx_.head(n) = p.H.diagonal().cwiseProduct(x_.head(n));
-    } else {
-      dx_.head(n).noalias() = p.H * x_.head(n);
-    }
-    w_.head(n) = dx_.head(n) + p.g + e1_.head(n);
+    stationarity(p, hf, kr);
     const Scalar hx = n > 0 ? Scalar(dx_.head(n).cwiseAbs().maxCoeff()) : Scalar(0);
     const Scalar gm = n > 0 ? Scalar(p.g.cwiseAbs().maxCoeff()) : Scalar(0);
     const Scalar aty = n > 0 ? Scalar(e1_.head(n).cwiseAbs().maxCoeff()) : Scalar(0);
@@ -286,19 +274,9 @@ class WarmGuess {
   /// Marks inactive in res the inequality sides of the last W whose multiplier at its minimizer has
   /// the wrong sign (as verify's test); false when none.
   bool drop_wrong_sign(const Problem& p, const HessianFactor<Scalar, N>& hf, Result& res) {
-    const Eigen::Index n = n_, m = m_;
+    const Eigen::Index n = n_;
     const Eigen::Index kr = kr_;
-    for (Eigen::Index j = 0; j < m; ++j) yrow_(j) = Scalar(0);
-    for (Eigen::Index r = 0; r < kr; ++r) yrow_(wrow_(r)) = r_(r);
-    if (m > 0)
-      e1_.head(n).noalias() = p.A.transpose() * yrow_.head(m);
-    else
-      e1_.head(n).setZero();
-    if (hf.diag)
-      dx_.head(n) = p.H.diagonal().cwiseProduct(x_.head(n));
-    else
-      dx_.head(n).noalias() = p.H * x_.head(n);
-    w_.head(n) = dx_.head(n) + p.g + e1_.head(n);
+    stationarity(p, hf, kr);
     Scalar umax(0);
     for (Eigen::Index i = 0; i < n; ++i)
       if (fix_(i) == 1 || fix_(i) == -1) umax = std::max(umax, Scalar(std::abs(w_(i))));
@@ -316,6 +294,24 @@ class WarmGuess {
         any = true;
       }
     return any;
+  }
+
+  /// w = H x + g + A_W^T y at the last minimizer x_ (in w_; A_W^T y in e1_, H x in dx_), with y
+  /// the multipliers r_ of the kr rows of W.
+  void stationarity(const Problem& p, const HessianFactor<Scalar, N>& hf, Eigen::Index kr) {
+    const Eigen::Index n = n_, m = m_;
+    if (m > 0) {
+      yrow_.head(m).setZero();
+      for (Eigen::Index r = 0; r < kr; ++r) yrow_(wrow_(r)) = r_(r);
+      e1_.head(n).noalias() = p.A.transpose() * yrow_.head(m);
+    } else {
+      e1_.head(n).setZero();
+    }
+    if (hf.diag)
+      dx_.head(n) = p.H.diagonal().cwiseProduct(x_.head(n));
+    else
+      dx_.head(n).noalias() = p.H * x_.head(n);
+    w_.head(n) = dx_.head(n) + p.g + e1_.head(n);
   }
 
   /// Marks in res the bound and row sides that x_ (the last minimizer) violates; false when none.
