@@ -2,10 +2,13 @@
 // Shared by the static-path test files: a moving 6-D target for the test chain, the settings, and the
 // runs that construct the IKs. Each IK type is compiled once for the whole test program: the runs are
 // declared here and defined in ik_static_runs.hpp, which only test_ik_static_one_step.cpp and
-// test_ik_static_bspline.cpp include and instantiate.
+// test_ik_static_bspline.cpp include and instantiate; the static IKs of the one-task sets below, which
+// test_ik_static_limits.cpp builds too, are compiled once in the library ik_test_types
+// (ik_types_static_*.cpp).
 #include <cmath>
 
 #include "ik_test_chain.hpp"
+#include "predik/ik/predictive_ik.hpp"
 #include "predik/ik/settings.hpp"
 #include "predik/ik/task_set.hpp"
 #include "predik/trajectory/trajectory.hpp"
@@ -41,6 +44,20 @@ IkSettings<double, 6> settings_for() {
 /// The one-task set of the static-path tests, in the slack form and slack-eliminated.
 using PoseSet = TaskSet<PoseTask<Circle>>;
 using EliminatedPoseSet = SlackEliminated<PoseSet>;
+
+}  // namespace predik_test
+
+namespace predik {
+extern template class PredictiveIK<predik_test::Chain6, NewmarkBeta<double>, DefaultSolver, predik_test::PoseSet>;
+extern template class PredictiveIK<predik_test::Chain6, NewmarkBeta<double>, DefaultSolver,
+                                   predik_test::EliminatedPoseSet>;
+extern template class PredictiveIK<predik_test::Chain6, CubicBSpline<5, 8, double>, DefaultSolver,
+                                   predik_test::PoseSet>;
+extern template class PredictiveIK<predik_test::Chain6, CubicBSpline<5, 8, double>, DefaultSolver,
+                                   predik_test::EliminatedPoseSet>;
+}  // namespace predik
+
+namespace predik_test {
 
 /// Constructs the static-path IK of `param` on `set` (PoseSet or EliminatedPoseSet) and runs 200 steps
 /// from rest at q = 0.2; returns how many advanced. It allocates nothing when the static path does not.

@@ -5,6 +5,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "ik_test_types.hpp"
 #include "predik/ik/task.hpp"
 #include "predik/multibody/serial_chain.hpp"
 #include "predik/qp/active_set.hpp"
@@ -12,7 +13,6 @@
 namespace predik_test {
 using namespace predik;
 using Solver = ActiveSetSolver<double>;
-using Chain6 = SerialChain<double, RevoluteZ, RevoluteY, RevoluteY, RevoluteX, RevoluteY, RevoluteX>;
 
 inline Chain6 make_chain6() {
   Chain6::Placements pl;

@@ -1,6 +1,5 @@
 // No heap allocation in PredictiveIK::step() (kinematics, assembly, solve, advance)
 // once constructed: Eigen's runtime malloc check is armed around the hot call.
-#define EIGEN_RUNTIME_NO_MALLOC
 #include <doctest/doctest.h>
 
 #include "ik_test_chain.hpp"

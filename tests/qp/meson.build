@@ -1,23 +1,27 @@
 # tests of the qp layer
 qp_json_dep = dependency('nlohmann_json')
 
+# The solver types several test programs use (test_solvers.hpp), compiled once, with Eigen's malloc
+# check as every file that includes the header: the programs of tests/qp and tests/ik link it.
+nomalloc_args = test_args + ['-DEIGEN_RUNTIME_NO_MALLOC']
+test_solvers = static_library('test_solvers', 'test_solvers_dynamic.cpp', 'test_solvers_small.cpp',
+  'test_solvers_large.cpp', dependencies: test_deps, cpp_args: nomalloc_args)
+
 test_qp_nomalloc = executable('test_qp_nomalloc', 'test_qp_nomalloc.cpp',
-  link_with: test_main, dependencies: test_deps, cpp_args: test_args)
+  link_with: [test_main, test_solvers], dependencies: test_deps, cpp_args: nomalloc_args)
 test('qp_nomalloc', test_qp_nomalloc, suite: 'qp')
 
 # the warm-start fast path (guess and verify) against cold solves
-# (the tests that solve with ActiveSetSolver<double> link the compiled part, predik/config.hpp;
-# the no-allocation test stays header-only: Eigen's malloc check is compiled into the code it watches)
-# ActiveSetSolver<double, 13, 6>, compiled once for the programs that solve with it (qp_fixed_solver.hpp)
-qp_fixed_solver = static_library('qp_fixed_solver', 'qp_fixed_solver.cpp', dependencies: test_deps,
-  cpp_args: test_args)
+# (the tests that solve with ActiveSetSolver<double> link the compiled part, predik/config.hpp, and
+# the fixed-size solvers of test_solvers)
 test_qp_guess = executable('test_qp_guess', 'test_qp_warm_guess.cpp', 'test_qp_cold_guess.cpp',
-  link_with: [test_main, qp_fixed_solver], dependencies: [test_deps, predik_lib_dep], cpp_args: test_args)
+  link_with: [test_main, test_solvers], dependencies: [test_deps, predik_lib_dep], cpp_args: nomalloc_args)
 test('qp_guess', test_qp_guess, suite: 'qp', timeout: 300)
 
 if nlopt_dep.found()
   test_qp = executable('test_qp', 'test_qp_random.cpp', 'test_qp_invalid.cpp', 'test_qp_reference.cpp',
-    link_with: [test_main, qp_fixed_solver], dependencies: test_deps + [predik_lib_dep, qp_json_dep], cpp_args: test_args)
+    link_with: [test_main, test_solvers], dependencies: test_deps + [predik_lib_dep, qp_json_dep],
+    cpp_args: nomalloc_args)
   test('qp', test_qp, suite: 'qp', timeout: 300)
 endif
 

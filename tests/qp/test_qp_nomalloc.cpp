@@ -1,10 +1,9 @@
 // The active-set solve does not allocate: fixed sizes always, dynamic sizes after reserve().
-#define EIGEN_RUNTIME_NO_MALLOC
 #include <doctest/doctest.h>
 
 #include <random>
 
-#include "predik/qp/active_set.hpp"
+#include "test_solvers.hpp"
 #include "qp_test_support.hpp"
 
 using predik::QpStatus;

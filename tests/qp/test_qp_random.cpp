@@ -8,7 +8,7 @@
 #include <random>
 
 #include "predik/qp/active_set.hpp"
-#include "qp_fixed_solver.hpp"
+#include "test_solvers.hpp"
 #include "predik/qp/nlopt_slsqp.hpp"
 #include "qp_test_support.hpp"
 

@@ -13,7 +13,7 @@
 #include <Eigen/QR>
 
 #include "predik/qp/active_set.hpp"
-#include "qp_fixed_solver.hpp"
+#include "test_solvers.hpp"
 #include "qp_test_support.hpp"
 
 using predik::ActiveSetSolver;

@@ -1,0 +1,5 @@
+// ik_test_types.hpp: the run-time path's ExplicitNextStep IK on the test chain.
+#include "ik_test_types.hpp"
+
+template class predik::PredictiveIK<predik_test::Chain6, predik::ExplicitNextStep<double>,
+                                    predik::ActiveSetSolver<double>>;

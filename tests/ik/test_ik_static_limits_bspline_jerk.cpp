@@ -1,0 +1,7 @@
+// test_ik_static_limits: compare() and the static IK of the B-spline with limit_kinds<kVelJerk>, slack-eliminated form.
+#include "ik_static_limits_compare_impl.hpp"
+
+template class predik::PredictiveIK<predik_test::Chain6, predik::CubicBSpline<5, 8, double>, predik::DefaultSolver,
+                                    predik::LimitKinds<predik_test::EliminatedPoseSet, predik_test::kVelJerk>>;
+template predik_test::Worst predik_test::compare<predik_test::kVelJerk, true>(const predik::CubicBSpline<5, 8, double>&,
+                                                                              int, bool);
