@@ -49,7 +49,7 @@ test('ik_noalloc',
 # the static path: each IK type compiled in one file only (ik_static_common.hpp), the one-step maps together;
 # every file of tests/ik watches Eigen's allocations (EIGEN_RUNTIME_NO_MALLOC changes Eigen's inline functions)
 test('ik_static',
-  executable('test_ik_static', 'test_ik_static.cpp', 'test_ik_static_equal.cpp', 'test_ik_static_tasks.cpp',
+  executable('test_ik_static', 'test_ik_static.cpp', 'test_ik_static_equal.cpp', 'test_ik_static_tasks.cpp', 'test_ik_static_posture.cpp',
     'test_ik_static_one_step.cpp', 'test_ik_static_bspline.cpp', 'alloc_counter.cpp',
     override_options: ik_fast_build,
     link_with: ik_test_libs, dependencies: test_deps, cpp_args: nomalloc_args),

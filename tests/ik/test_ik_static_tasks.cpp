@@ -28,11 +28,4 @@ TEST_CASE("static path: position on chosen axes, orientation and posture tasks")
   CHECK(std::abs(x.p.x() - ref.pose.p.x()) < 2e-3);
   CHECK(std::abs(x.p.z() - ref.pose.p.z()) < 2e-3);
   CHECK(rotation_log(Eigen::Matrix3d(ref.pose.R * x.R.transpose())).norm() < 5e-3);
-
-  // a posture task alone brings every joint to its target
-  const Eigen::Matrix<double, 6, 1> target = (Eigen::Matrix<double, 6, 1>() << 0.1, -0.2, 0.3, 0, 0.5, -0.4).finished();
-  PredictiveIK pose(chain, Euler<>(0.01), tasks(PostureTask<Eigen::Matrix<double, 6, 1>>{.target = target, .gain = 5}));
-  pose.reset(0.0, Eigen::Matrix<double, 6, 1>::Zero());
-  for (int k = 0; k < 300; ++k) REQUIRE(pose.step().advanced);
-  CHECK((pose.state().q - target).norm() < 1e-4);
 }

@@ -5,7 +5,7 @@ qp_json_dep = dependency('nlohmann_json')
 # check as every file that includes the header: the programs of tests/qp and tests/ik link it.
 nomalloc_args = test_args + ['-DEIGEN_RUNTIME_NO_MALLOC']
 test_solvers = static_library('test_solvers', 'test_solvers_dynamic.cpp', 'test_solvers_small.cpp',
-  'test_solvers_large.cpp', dependencies: test_deps, cpp_args: nomalloc_args)
+  'test_solvers_large.cpp', 'test_solvers_limits.cpp', 'test_solvers_limits_b.cpp', dependencies: test_deps, cpp_args: nomalloc_args)
 
 test_qp_nomalloc = executable('test_qp_nomalloc', 'test_qp_nomalloc.cpp',
   link_with: [test_main, test_solvers], dependencies: test_deps, cpp_args: nomalloc_args)

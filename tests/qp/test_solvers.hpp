@@ -17,4 +17,9 @@ extern template class ActiveSetSolver<double, 12, 6>;
 extern template class ActiveSetSolver<double, 6, 1>;
 extern template class ActiveSetSolver<double, 12, 192>;
 extern template class ActiveSetSolver<double, 60, 240>;
+// and those of the static B-spline IKs with limit kinds
+extern template class ActiveSetSolver<double, 60, 144>;
+extern template class ActiveSetSolver<double, 12, 96>;
+extern template class ActiveSetSolver<double, 60, 192>;
+extern template class ActiveSetSolver<double, 60, 48>;
 }  // namespace predik
