@@ -1,11 +1,17 @@
 # tests of the qp layer
 qp_json_dep = dependency('nlohmann_json')
 
-# The solver types several test programs use (test_solvers.hpp), compiled once, with Eigen's malloc
-# check as every file that includes the header: the programs of tests/qp and tests/ik link it.
+# The solver types several test programs use (test_solvers.hpp), compiled once (one type per file), with
+# Eigen's malloc check as every file that includes the header: the programs of tests/qp and tests/ik link it.
 nomalloc_args = test_args + ['-DEIGEN_RUNTIME_NO_MALLOC']
-test_solvers = static_library('test_solvers', 'test_solvers_dynamic.cpp', 'test_solvers_small.cpp',
-  'test_solvers_large.cpp', 'test_solvers_limits.cpp', 'test_solvers_limits_b.cpp', dependencies: test_deps, cpp_args: nomalloc_args)
+# -O1 in the optimized pass, as the IK tests (tests/ik/meson.build): the fixed sizes take twice as long
+# at -O2; the solver at -O2 is tested through libpredik (the CLI's and the Python package's tests).
+test_solvers = static_library('test_solvers', 'test_solvers_dynamic.cpp',
+  'test_solvers_13_6.cpp', 'test_solvers_12_6.cpp', 'test_solvers_6_1.cpp', 'test_solvers_12_192.cpp',
+  'test_solvers_60_240.cpp', 'test_solvers_60_144.cpp', 'test_solvers_12_96.cpp', 'test_solvers_60_192.cpp',
+  'test_solvers_60_48.cpp',
+  override_options: get_option('b_sanitize') == 'none' ? ['optimization=1'] : [],
+  dependencies: test_deps, cpp_args: nomalloc_args)
 
 test_qp_nomalloc = executable('test_qp_nomalloc', 'test_qp_nomalloc.cpp',
   link_with: [test_main, test_solvers], dependencies: test_deps, cpp_args: nomalloc_args)
