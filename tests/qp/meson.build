@@ -62,8 +62,10 @@ test_qp_ik_families = executable('test_qp_ik_families', 'test_qp_ik_families.cpp
 test('qp_ik_families', test_qp_ik_families, suite: 'qp', timeout: 300)
 
 # the QP validation (qp/validate.hpp) and the JSON reader on hostile files
+# (links the compiled part: the JSON reader is compiled once there; header-only use of io/qp_json.hpp is
+# compiled by the CLI and the Python package)
 test_qp_validate = executable('test_qp_validate', 'test_qp_validate.cpp',
-  link_with: test_main, dependencies: test_deps + [qp_json_dep], cpp_args: test_args)
+  link_with: test_main, dependencies: test_deps + [predik_lib_dep, qp_json_dep], cpp_args: test_args)
 test('qp_validate', test_qp_validate, suite: 'qp')
 # `predik qp` says why a problem is refused (one 'predik: error:' line, exit 1), for either solver
 if get_option('cli') and is_variable('check_cli_kinematics')
