@@ -111,7 +111,7 @@ void check_against_finite_differences(const Model& model, const std::vector<Eige
 // A compile-time chain mixing every joint kind and axis.
 using Mixed = SerialChain<double, RevoluteX, Revolute, PrismaticY, Fixed, RevoluteZ, Prismatic, RevoluteY>;
 
-Mixed random_mixed_chain(Rng& rng) {
+inline Mixed random_mixed_chain(Rng& rng) {
   Mixed::Placements pl;
   for (auto& p : pl) p = random_transform(rng);
   pl[2].R = quarter_turns(rng);  // the signed-permutation and identity fast paths
@@ -128,7 +128,7 @@ Mixed random_mixed_chain(Rng& rng) {
 
 enum class InputKind { zero, tiny, random };
 
-std::vector<Eigen::VectorXd> inputs(Rng& rng, Eigen::Index nv, InputKind kind) {
+inline std::vector<Eigen::VectorXd> inputs(Rng& rng, Eigen::Index nv, InputKind kind) {
   switch (kind) {
     case InputKind::zero:
       return std::vector<Eigen::VectorXd>(5, Eigen::VectorXd::Zero(nv));

@@ -5,10 +5,10 @@
 # -O1 in the optimized pass; the sanitizer pass compiles at -O0 (a third of the compile time of -O1)
 kinematics_build = get_option('b_sanitize') == 'none' ? ['optimization=1'] : []
 kinematics_tests = {
-  'kinematics_spatial_cmtm': ['test_spatial_cmtm.cpp'],
+  'kinematics_spatial_cmtm': ['test_spatial_cmtm.cpp', 'test_spatial_algebra.cpp'],
   'kinematics_jacobians_chain': ['test_jacobians_chain.cpp'],
   'kinematics_jacobians_tree': ['test_jacobians_tree.cpp'],
-  'kinematics_jacobians_tree_cmtm': ['test_jacobians_tree_cmtm.cpp'],
+  'kinematics_jacobians_tree_cmtm': ['test_jacobians_tree_cmtm.cpp', 'test_jacobians_tree_mimic.cpp'],
   'kinematics_tree': ['test_tree.cpp'],
   'kinematics_fast_paths': ['test_fast_paths.cpp'],
   'kinematics_no_malloc': ['test_no_malloc.cpp'],
@@ -39,7 +39,7 @@ if urdfdom_dep.found()
       'kinematics_vector_path_tree_avx2': ['test_vector_path_tree.cpp'],
       'kinematics_jacobians_chain_avx2': ['test_jacobians_chain.cpp'],
       'kinematics_jacobians_tree_avx2': ['test_jacobians_tree.cpp'],
-      'kinematics_jacobians_tree_cmtm_avx2': ['test_jacobians_tree_cmtm.cpp'],
+      'kinematics_jacobians_tree_cmtm_avx2': ['test_jacobians_tree_cmtm.cpp', 'test_jacobians_tree_mimic.cpp'],
       'kinematics_fast_paths_avx2': ['test_fast_paths.cpp'],
       'kinematics_no_malloc_avx2': ['test_no_malloc.cpp'],
     }
