@@ -99,7 +99,8 @@ class ActiveSetSolver {
   /// when the problem's size differs from the last equilibrated one).
   QpStatus solve_equilibrated(const Problem& p, Result& res);
 
-  QpStatus solve_core(const Problem& p, Result& res);
+  /// `same_h`: p.H is the H of the stored factor (HessianFactor::same).
+  QpStatus solve_core(const Problem& p, Result& res, bool same_h);
 
   /// The inequality sides of the final working set (and the equalities) hold at res.x to the
   /// feasibility tolerance: an x that is optimal for W but not on W (rounding, cancellation
@@ -119,6 +120,25 @@ class ActiveSetSolver {
   template <class D>
   static bool all_finite(const Eigen::DenseBase<D>& x) {
     return x.size() == 0 || (x.derived().array() * Scalar(0)).sum() == Scalar(0);
+  }
+  /// The same for a plain matrix or vector (contiguous storage), with four independent vector sums,
+  /// since one sum is a chain of dependent additions (A has m n entries).
+  template <class Mat>
+  static bool all_finite_dense(const Mat& x) {
+    using Pk = Eigen::Array<Scalar, 4, 1>;
+    using Mp = Eigen::Map<const Pk, Eigen::Unaligned>;
+    const Scalar* d = x.data();
+    const Eigen::Index sz = x.size(), s16 = sz & ~Eigen::Index(15);
+    Pk a0 = Pk::Zero(), a1 = Pk::Zero(), a2 = Pk::Zero(), a3 = Pk::Zero();
+    for (Eigen::Index i = 0; i < s16; i += 16) {
+      a0 += Mp(d + i) * Scalar(0);
+      a1 += Mp(d + i + 4) * Scalar(0);
+      a2 += Mp(d + i + 8) * Scalar(0);
+      a3 += Mp(d + i + 12) * Scalar(0);
+    }
+    Scalar t = ((a0 + a1) + (a2 + a3)).sum();
+    for (Eigen::Index i = s16; i < sz; ++i) t += d[i] * Scalar(0);
+    return t == Scalar(0);
   }
 
   /// Values of a problem with valid sizes; H (finite, symmetric) only when check_h.
@@ -168,8 +188,11 @@ QpStatus ActiveSetSolver<Scalar_, N_, M_>::solve(const Problem& p, Result& res) 
   const Eigen::Index m = p.num_rows();
   if (!valid_sizes(p)) return fail(res, QpStatus::invalid_input, n, m);
   reserve(n, m);
-  if (badly_scaled(p)) return solve_equilibrated(p, res);
-  return solve_core(p, res);
+  // H bitwise the H of the stored factor is not badly scaled: that H was checked before it was factored,
+  // or is an equilibrated D H D (its positive diagonal entries are 1 to rounding)
+  const bool same_h = factor_.same(p.H, p.hessian_diagonal);
+  if (!same_h && badly_scaled(p)) return solve_equilibrated(p, res);
+  return solve_core(p, res, same_h);
 }
 
 template <class Scalar_, int N_, int M_>
@@ -204,7 +227,7 @@ QpStatus ActiveSetSolver<Scalar_, N_, M_>::solve_equilibrated(const Problem& p, 
   scaled_.uA = p.uA;
   scaled_.hessian_diagonal = p.hessian_diagonal;
   if (settings_.warm_start && res.x.size() == n) res.x = res.x.cwiseQuotient(d);
-  const QpStatus st = solve_core(scaled_, res);
+  const QpStatus st = solve_core(scaled_, res, factor_.same(scaled_.H, scaled_.hessian_diagonal));
   info_.equilibrated = true;
   if (res.x.size() == n) {
     res.x = res.x.cwiseProduct(d);
@@ -214,11 +237,11 @@ QpStatus ActiveSetSolver<Scalar_, N_, M_>::solve_equilibrated(const Problem& p, 
 }
 
 template <class Scalar_, int N_, int M_>
-QpStatus ActiveSetSolver<Scalar_, N_, M_>::solve_core(const Problem& p, Result& res) {
+QpStatus ActiveSetSolver<Scalar_, N_, M_>::solve_core(const Problem& p, Result& res, bool same_h) {
   const Eigen::Index n = p.num_variables();
   const Eigen::Index m = p.num_rows();
   // H equal to the H of the stored factor (validated when it was factored): reuse
-  const bool reuse = factor_.same(p.H, p.hessian_diagonal);
+  const bool reuse = same_h;
   if (!valid_values(p, !reuse)) return fail(res, QpStatus::invalid_input, n, m);
   if (res.x.size() != n || res.y_bounds.size() != n || res.y_rows.size() != m || res.active_bounds.size() != n ||
       res.active_rows.size() != m) {
@@ -314,7 +337,7 @@ bool ActiveSetSolver<Scalar_, N_, M_>::valid_values(const Problem& p, bool check
   using std::abs;
   const Eigen::Index n = p.H.rows();
   const Eigen::Index m = p.A.rows();
-  if (!all_finite(p.g) || !all_finite(p.A)) return false;
+  if (!all_finite(p.g) || !all_finite_dense(p.A)) return false;
   if (check_h && p.hessian_diagonal) {
     if (!all_finite(p.H.diagonal())) return false;  // off-diagonal entries are not read
   } else if (check_h) {
@@ -325,17 +348,11 @@ bool ActiveSetSolver<Scalar_, N_, M_>::valid_values(const Problem& p, bool check
       for (Eigen::Index j = 0; j < i; ++j)
         if (abs(p.H(i, j) - p.H(j, i)) > sym_tol) return false;
   }
-  // l <= u with l < inf and u > -inf (false for NaN): branch-free, so it vectorizes
-  const Scalar inf = std::numeric_limits<Scalar>::infinity();
+  // l <= u with l < inf and u > -inf, false for NaN: all in u - l >= 0 (NaN for a NaN side, for
+  // l = u = inf and for l = u = -inf; -inf for l = inf or u = -inf otherwise), which vectorizes
   bool ok = true;
-  for (Eigen::Index i = 0; i < n; ++i) {
-    const Scalar l = p.lb(i), u = p.ub(i);
-    ok &= (l <= u) & (l < inf) & (u > -inf);
-  }
-  for (Eigen::Index j = 0; j < m; ++j) {
-    const Scalar l = p.lA(j), u = p.uA(j);
-    ok &= (l <= u) & (l < inf) & (u > -inf);
-  }
+  for (Eigen::Index i = 0; i < n; ++i) ok &= p.ub(i) - p.lb(i) >= Scalar(0);
+  for (Eigen::Index j = 0; j < m; ++j) ok &= p.uA(j) - p.lA(j) >= Scalar(0);
   return ok;
 }
 

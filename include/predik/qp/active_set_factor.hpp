@@ -29,6 +29,8 @@ struct HessianFactor {
   MatL L;                   ///< lower triangle (only the diagonal when `diag`)
   MatNN Hc;                 ///< the H of the factor (for the bitwise reuse test)
   VecN dinv;                ///< 1 / L_ii
+  VecN hinv;                ///< 1 / L_ii^2 = 1 / (H_ii + rho) (only when `diag`)
+  VecN hd;                  ///< the diagonal of H (only when `diag`)
   bool diag = false;        ///< H diagonal
   bool declared = false;    ///< the factor is of an H declared diagonal (only its diagonal read)
   bool valid = false;       ///< a factor is stored
@@ -41,6 +43,8 @@ struct HessianFactor {
     L.resize(nn, nn);
     Hc.resize(nn, nn);
     dinv.resize(nn);
+    hinv.resize(nn);
+    hd.resize(nn);
     valid = false;
   }
 
@@ -90,7 +94,11 @@ struct HessianFactor {
     valid = true;
     ++stamp;
     if (diag)
-      for (Eigen::Index i = 0; i < nh; ++i) dinv(i) = Scalar(1) / L(i, i);  // (the dense case sets it as it goes)
+      for (Eigen::Index i = 0; i < nh; ++i) {
+        dinv(i) = Scalar(1) / L(i, i);  // (the dense case sets it as it goes)
+        hinv(i) = dinv(i) * dinv(i);
+        hd(i) = H(i, i);
+      }
     Scalar lmin = std::numeric_limits<Scalar>::infinity(), lmax(0);
     for (Eigen::Index i = 0; i < nh; ++i) {
       lmin = std::min(lmin, Scalar(L(i, i)));

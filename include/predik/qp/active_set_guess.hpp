@@ -28,11 +28,14 @@ class WarmGuess {
   using VecN = Eigen::Matrix<Scalar, N, 1>;
   using MatNN = Eigen::Matrix<Scalar, N, N>;
   using MatL = Eigen::Matrix<Scalar, N, N, (N == 1) ? Eigen::ColMajor : Eigen::RowMajor>;
+  /// The rows of A are contiguous (every shape but a single variable): the diagonal path reads them in place.
+  static constexpr bool kRowMajorA = bool(Problem::MatrixMN::IsRowMajor);
 
   void reserve(Eigen::Index nn, Eigen::Index mm) {
     ax_.resize(mm);
     yrow_.resize(mm);
     dm_.resize(nn);
+    fm_.resize(nn);
     x_.resize(nn);
     d_.resize(nn);
     v_.resize(nn);
@@ -45,6 +48,7 @@ class WarmGuess {
     kinv_.resize(nn);
     sd_.resize(nn);
     sinv_.resize(nn);
+    sd0_.resize(nn);
     act_side_.resize(nn);
     fix_.resize(nn);
     free_.resize(nn);
@@ -82,6 +86,7 @@ class WarmGuess {
     const Scalar inf = std::numeric_limits<Scalar>::infinity();
     // --- W: fixed variables (fix_: 0 free, 1 lower, -1 upper, 2 equality) and rows ---
     Eigen::Index f = 0, nb = 0;
+    const bool dpath = kRowMajorA && hf.diag;  // verify_diagonal: its masks dm_ and fm_ here too
     for (Eigen::Index i = 0; i < n; ++i) {
       const ActiveSide as = res.active_bounds(i);
       const Scalar l = p.lb(i), u = p.ub(i);
@@ -99,6 +104,10 @@ class WarmGuess {
       } else {
         fixed_(nb++) = int(i);
         x_(i) = st == -1 ? u : l;
+      }
+      if (dpath) {
+        dm_(i) = st == 0 ? hf.hinv(i) : Scalar(0);
+        fm_(i) = st == 0 ? Scalar(1) : Scalar(0);
       }
     }
     // rows of W: act_side_ holds 1 (lower), -1 (upper), 2 (equality) for wrow_
@@ -123,6 +132,9 @@ class WarmGuess {
       ++kr;
     }
     kr_ = kr;
+    if constexpr (kRowMajorA) {
+      if (hf.diag) return verify_diagonal(p, hf, res, nb, kr);
+    }
     if (hf.diag) {
       solve_diagonal(p, hf, nb, kr);
     } else if (!solve_dense(p, hf, f, nb, kr)) {
@@ -337,6 +349,224 @@ class WarmGuess {
     return any;
   }
 
+  /// verify for a diagonal H, on full-length vectors masked by dm = 1 / H_ii on F and 0 on B (and
+  /// fm = 1 on F, 0 on B):
+  /// S = A_W diag(dm) A_W^T and r = -A_W diag(dm) g - e in one pass over the rows of W (read in
+  /// place, no scaled copy), y = S^{-1} r, t = A_W^T y, x_F = -dm (g + t)_F; then x, H x, the
+  /// stationarity vector w = H x + g + t, the bound checks, the maxima of the scale and the
+  /// objective in one vectorized sweep over the variables. The same tests as the general path.
+  bool verify_diagonal(const Problem& p, const HessianFactor<Scalar, N>& hf, Result& res, Eigen::Index nb,
+                       Eigen::Index kr) {
+    using std::abs;
+    const Eigen::Index n = n_, m = m_;  // (dm_ and fm_ are set by verify)
+    if (nb > 0)                         // e = t_W - A_WB x_B (x_ is zero on F)
+      for (Eigen::Index r = 0; r < kr; ++r) bw_(r) -= p.A.row(wrow_(r)).dot(x_.head(n).transpose());
+    gram_rows(p, kr, n);
+    if (!schur(kr)) return false;
+    // t = A_W^T y (in e1_), two rows per pass
+    if (kr == 0) e1_.head(n).setZero();
+    for (Eigen::Index r = 0; r < kr; r += 2) {
+      const auto a0 = p.A.row(wrow_(r)).transpose();
+      if (r + 1 < kr) {
+        const auto a1 = p.A.row(wrow_(r + 1)).transpose();
+        if (r == 0)
+          e1_.head(n) = r_(0) * a0 + r_(1) * a1;
+        else
+          e1_.head(n) += r_(r) * a0 + r_(r + 1) * a1;
+      } else if (r == 0) {
+        e1_.head(n) = r_(0) * a0;
+      } else {
+        e1_.head(n) += r_(r) * a0;
+      }
+    }
+    // x, H x (dx_), w (w_), bounds, maxima, objective: four variables per step
+    using Pk = Eigen::Array<Scalar, 4, 1>;
+    using Mp = Eigen::Map<const Pk, Eigen::Unaligned>;
+    using Mo = Eigen::Map<Pk, Eigen::Unaligned>;
+    const Scalar* pg = p.g.data();
+    const Scalar* pl = p.lb.data();
+    const Scalar* pu = p.ub.data();
+    const Scalar* ph = hf.hd.data();
+    const Scalar* pt = e1_.data();
+    const Scalar* pd = dm_.data();
+    const Scalar* pf = fm_.data();
+    Scalar* px = x_.data();
+    Scalar* phx = dx_.data();
+    Scalar* pw = w_.data();
+    const Scalar inf = std::numeric_limits<Scalar>::infinity();
+    const Pk zero = Pk::Zero(), one = Pk::Ones(), tol = Pk::Constant(tol_);
+    // bounds: feas_tol(b) lies between tol and tol (1 + |b|); the loose side (slack) rejects, the strict
+    // one (dist, the distance to the nearest bound) accepts, and the exact test decides in between
+    Pk slack = Pk::Constant(inf), dist = Pk::Constant(inf), nanv = zero, hxm = zero, gm = zero, atm = zero, rfm = zero,
+       umm = zero, objv = zero;
+    const Eigen::Index n4 = n & ~Eigen::Index(3);
+    for (Eigen::Index i = 0; i < n4; i += 4) {
+      const Pk g = Mp(pg + i), t = Mp(pt + i), l = Mp(pl + i), u = Mp(pu + i), fr = Mp(pf + i);
+      const Pk x = Mp(px + i) - Mp(pd + i) * (g + t);
+      const Pk hx = Mp(ph + i) * x;
+      const Pk w = hx + g + t;
+      Mo(px + i) = x;
+      Mo(phx + i) = hx;
+      Mo(pw + i) = w;
+      const Pk xl = x - l, ux = u - x;
+      dist = dist.min(xl.min(ux));
+      slack = slack.min((xl + tol * (one + l.abs())).min(ux + tol * (one + u.abs())));
+      nanv += x * Scalar(0);
+      hxm = hxm.max(hx.abs());
+      gm = gm.max(g.abs());
+      atm = atm.max(t.abs());
+      const Pk aw = w.abs();
+      rfm = rfm.max(aw * fr);
+      umm = umm.max(aw - aw * fr);
+      objv += (Scalar(0.5) * hx + g) * x;
+    }
+    Scalar sl = slack.minCoeff(), dl = dist.minCoeff(), nn0 = nanv.sum(), hxs = hxm.maxCoeff(), gms = gm.maxCoeff(),
+           ats = atm.maxCoeff();
+    Scalar res_f = rfm.maxCoeff(), umax = umm.maxCoeff(), obj = objv.sum();
+    for (Eigen::Index i = n4; i < n; ++i) {
+      const Scalar g = pg[i], t = pt[i], l = pl[i], u = pu[i];
+      const Scalar x = px[i] - pd[i] * (g + t);
+      const Scalar hx = ph[i] * x;
+      const Scalar w = hx + g + t;
+      px[i] = x;
+      phx[i] = hx;
+      pw[i] = w;
+      sl = std::min(sl, std::min(x - l + tol_ * (Scalar(1) + abs(l)), u - x + tol_ * (Scalar(1) + abs(u))));
+      dl = std::min(dl, std::min(x - l, u - x));
+      nn0 += x * Scalar(0);
+      hxs = std::max(hxs, Scalar(abs(hx)));
+      gms = std::max(gms, Scalar(abs(g)));
+      ats = std::max(ats, Scalar(abs(t)));
+      if (pf[i] != Scalar(0))
+        res_f = std::max(res_f, Scalar(abs(w)));
+      else
+        umax = std::max(umax, Scalar(abs(w)));
+      obj += (Scalar(0.5) * hx + g) * x;
+    }
+    point_ = true;  // x_ is the minimizer over W
+    // --- verify: finite, every bound feasible (a fixed variable sits on its bound) ---
+    if (!(nn0 + (r_.head(kr).array() * Scalar(0)).sum() == Scalar(0))) return false;
+    if (sl < Scalar(0)) return false;
+    if (dl < -tol_) {
+      for (Eigen::Index i = 0; i < n; ++i)
+        if (px[i] - pl[i] < -feas_tol(pl[i]) || pu[i] - px[i] < -feas_tol(pu[i])) return false;
+    }
+    // --- every row feasible, the rows of W held ---
+    if (m > 0) {
+      ax_.head(m).noalias() = p.A * x_.head(n);
+      Eigen::Index r = 0;
+      for (Eigen::Index j = 0; j < m; ++j) {
+        const Scalar ax = ax_(j);
+        if (r < kr && wrow_(r) == j) {
+          const Scalar t = act_side_(r) == -1 ? p.uA(j) : p.lA(j);
+          if (abs(ax - t) > feas_tol(t)) return false;
+          ++r;
+          continue;
+        }
+        if (ax - p.lA(j) < -feas_tol(p.lA(j)) || p.uA(j) - ax < -feas_tol(p.uA(j))) return false;
+      }
+    }
+    // --- stationarity on F, then the signs of the multipliers of the inequalities of W ---
+    const Scalar sc = Scalar(1) + std::max({hxs, gms, ats});
+    if (!(res_f <= Scalar(tn::guess_stationarity) * tol_ * sc)) return false;
+    for (Eigen::Index r = 0; r < kr; ++r) umax = std::max(umax, Scalar(abs(r_(r))));
+    const Scalar utol = Scalar(tn::guess_sign) * (Scalar(1) + umax);
+    for (Eigen::Index b = 0; b < nb; ++b) {
+      const Eigen::Index i = fixed_(b);
+      if ((fix_(i) == 1 && w_(i) < -utol) || (fix_(i) == -1 && w_(i) > utol)) return false;
+    }
+    for (Eigen::Index r = 0; r < kr; ++r)
+      if ((act_side_(r) == 1 && r_(r) > utol) || (act_side_(r) == -1 && r_(r) < -utol)) return false;
+    // --- KKT holds: write the result ---
+    res.x.head(n) = x_.head(n);
+    res.y_bounds.head(n) = (fm_.head(n).array() - Scalar(1)) * w_.head(n).array();
+    for (Eigen::Index i = 0; i < n; ++i) {
+      const int st = fix_(i);
+      res.active_bounds(i) = st == 0   ? ActiveSide::inactive
+                             : st == 2 ? ActiveSide::equality
+                                       : (st == 1 ? ActiveSide::lower : ActiveSide::upper);
+    }
+    write_rows(res, kr);
+    res.objective = obj;
+    res.iterations = 0;
+    res.status = QpStatus::optimal;
+    return true;
+  }
+
+  /// The rows' part of the result: the multipliers and sides of the kr rows of W, zero elsewhere.
+  void write_rows(Result& res, Eigen::Index kr) const {
+    for (Eigen::Index j = 0; j < m_; ++j) {
+      res.y_rows(j) = Scalar(0);
+      res.active_rows(j) = ActiveSide::inactive;
+    }
+    for (Eigen::Index r = 0; r < kr; ++r) {
+      const int st = act_side_(r);
+      res.y_rows(wrow_(r)) = r_(r);
+      res.active_rows(wrow_(r)) = st == 2 ? ActiveSide::equality : (st == 1 ? ActiveSide::lower : ActiveSide::upper);
+    }
+  }
+
+  /// S_(q, r) = a_q^T diag(dm) a_r for q >= r and r_(r) = -a_r^T diag(dm) g - bw_(r), with a_r row
+  /// wrow_(r) of A read in place over its first len entries: blocks of four rows q (from r, the last
+  /// one g) against two rows r scaled by dm as they are loaded, in vector accumulators as gram_lower.
+  void gram_rows(const Problem& p, Eigen::Index kr, Eigen::Index len) {
+    using Pk = Eigen::Array<Scalar, 4, 1>;
+    using Mp = Eigen::Map<const Pk, Eigen::Unaligned>;
+    const Scalar* abase = p.A.data();
+    const Eigen::Index as = p.A.outerStride();
+    const Scalar* dw = dm_.data();
+    const Scalar* gp = p.g.data();
+    const Eigen::Index l4 = len & ~Eigen::Index(3);
+    auto row = [&](Eigen::Index q) -> const Scalar* { return abase + Eigen::Index(wrow_(q)) * as; };
+    for (Eigen::Index r = 0; r < kr; r += 2) {
+      const bool two = r + 1 < kr;
+      const Scalar* v0 = row(r);
+      const Scalar* v1 = two ? row(r + 1) : v0;
+      for (Eigen::Index q = r; q <= kr; q += 4) {
+        auto col = [&](Eigen::Index c) -> const Scalar* { return c < kr ? row(c) : (c == kr ? gp : v0); };
+        const Scalar* a0 = col(q);
+        const Scalar* a1 = col(q + 1);
+        const Scalar* a2 = col(q + 2);
+        const Scalar* a3 = col(q + 3);
+        Pk s0 = Pk::Zero(), s1 = Pk::Zero(), s2 = Pk::Zero(), s3 = Pk::Zero();
+        Pk t0 = Pk::Zero(), t1 = Pk::Zero(), t2 = Pk::Zero(), t3 = Pk::Zero();
+        for (Eigen::Index i = 0; i < l4; i += 4) {
+          const Pk wv = Mp(dw + i);
+          const Pk b0 = Mp(v0 + i) * wv, b1 = Mp(v1 + i) * wv;
+          const Pk c0 = Mp(a0 + i), c1 = Mp(a1 + i), c2 = Mp(a2 + i), c3 = Mp(a3 + i);
+          s0 += c0 * b0;
+          s1 += c1 * b0;
+          s2 += c2 * b0;
+          s3 += c3 * b0;
+          t0 += c0 * b1;
+          t1 += c1 * b1;
+          t2 += c2 * b1;
+          t3 += c3 * b1;
+        }
+        Scalar d0[4] = {s0.sum(), s1.sum(), s2.sum(), s3.sum()};
+        Scalar d1[4] = {t0.sum(), t1.sum(), t2.sum(), t3.sum()};
+        const Scalar* ac[4] = {a0, a1, a2, a3};
+        for (Eigen::Index i = l4; i < len; ++i) {
+          const Scalar b0 = v0[i] * dw[i], b1 = v1[i] * dw[i];
+          for (int c = 0; c < 4; ++c) {
+            d0[c] += ac[c][i] * b0;
+            d1[c] += ac[c][i] * b1;
+          }
+        }
+        for (Eigen::Index c = 0; c < 4 && q + c <= kr; ++c) {
+          const Eigen::Index qc = q + c;
+          if (qc < kr) {
+            S_(qc, r) = d0[c];
+            if (two && qc > r) S_(qc, r + 1) = d1[c];
+          } else {
+            r_(r) = -d0[c] - bw_(r);
+            if (two) r_(r + 1) = -d1[c] - bw_(r + 1);
+          }
+        }
+      }
+    }
+  }
+
   /// Diagonal H on full-length vectors, masked by dm = 1 / L_ii on F and 0 on B (no gather):
   /// v = K^{-1} c with c = -g on F (H_FB = 0), e = t_W - A_WB x_B (x_ is zero on F), and
   /// V = K^{-1} A_WF^T (column r of V_ for row r of W, zero on B).
@@ -460,43 +690,60 @@ class WarmGuess {
   /// S = C D C^T in place (unit lower C below the diagonal of S_, D on it), then y = S^{-1} r_ in
   /// r_. False when a pivot is <= guess_pivot of its diagonal entry (a dependent row of W).
   bool schur(Eigen::Index kr) {
-    Scalar* S = S_.data();
+    Scalar* const S = S_.data();
     const Eigen::Index ld = S_.outerStride();
-    auto C = [S, ld](Eigen::Index i, Eigen::Index j) -> Scalar& { return S[j * ld + i]; };  // i >= j
-    Scalar* y = r_.data();
-    Scalar* cd = e1_.data();  // row j of C times D (e1_ is free until the stationarity check)
-    // left-looking (each entry one dot product, in place): kr is small (the rows of W), where
-    // scalar dot products beat the set-up of vectorized short columns. LDL^T rather than
-    // Cholesky: each column waits on the one before, and one division is shorter than a
-    // square root and a division.
-    for (Eigen::Index j = 0; j < kr; ++j) {
-      Scalar djj = C(j, j);
-      const Scalar dj = djj;
-      for (Eigen::Index l = 0; l < j; ++l) {
-        cd[l] = C(j, l) * sd_(l);
-        djj -= C(j, l) * cd[l];
+    Scalar* const y = r_.data();
+    Scalar* const sd = sd_.data();
+    Scalar* const si = sinv_.data();
+    Scalar* const s0 = sd0_.data();
+    const Scalar piv = Scalar(tn::guess_pivot);
+    for (Eigen::Index j = 0; j < kr; ++j) s0[j] = S[j * ld + j];
+    // right-looking, two columns per step (column j of S_ is contiguous, C(i, j) = S[j ld + i] for
+    // i >= j): each step updates the columns after it and the forward solve's y, so the next pivots
+    // wait on a few products and one division each (kr is small: the rows of W). LDL^T rather than
+    // Cholesky: one division is shorter than a square root and a division.
+    Eigen::Index j = 0;
+    for (; j + 1 < kr; j += 2) {
+      Scalar* const c0 = S + j * ld;
+      Scalar* const c1 = c0 + ld;
+      const Scalar d0 = c0[j];
+      if (!(d0 > piv * s0[j])) return false;
+      const Scalar i0 = Scalar(1) / d0;
+      const Scalar l10 = c0[j + 1] * i0;
+      const Scalar d1 = c1[j + 1] - c0[j + 1] * l10;
+      if (!(d1 > piv * s0[j + 1])) return false;
+      const Scalar i1 = Scalar(1) / d1;
+      for (Eigen::Index i = j + 2; i < kr; ++i) c1[i] -= c0[i] * l10;  // D_(j+1) C(i, j+1)
+      sd[j] = d0;
+      si[j] = i0;
+      sd[j + 1] = d1;
+      si[j + 1] = i1;
+      const Scalar y0 = y[j];
+      const Scalar y1 = y[j + 1] - l10 * y0;
+      y[j + 1] = y1;
+      for (Eigen::Index k = j + 2; k < kr; ++k) {
+        const Scalar lk0 = c0[k] * i0, lk1 = c1[k] * i1;  // C(k, j), C(k, j + 1)
+        Scalar* const ck = S + k * ld;
+        for (Eigen::Index i = k; i < kr; ++i) ck[i] -= c0[i] * lk0 + c1[i] * lk1;
+        y[k] -= lk0 * y0 + lk1 * y1;
       }
-      if (!(djj > Scalar(tn::guess_pivot) * dj)) return false;
-      const Scalar inv = Scalar(1) / djj;
-      C(j, j) = djj;
-      sd_(j) = djj;
-      sinv_(j) = inv;
-      for (Eigen::Index i = j + 1; i < kr; ++i) {
-        Scalar t = C(i, j);
-        for (Eigen::Index l = 0; l < j; ++l) t -= C(i, l) * cd[l];
-        C(i, j) = t * inv;
+      c0[j + 1] = l10;
+      for (Eigen::Index k = j + 2; k < kr; ++k) {
+        c0[k] *= i0;
+        c1[k] *= i1;
       }
     }
-    for (Eigen::Index i = 0; i < kr; ++i) {
-      Scalar t = y[i];
-      for (Eigen::Index l = 0; l < i; ++l) t -= C(i, l) * y[l];
-      y[i] = t;
+    if (j < kr) {  // the last column (kr odd): nothing after it to update
+      const Scalar d0 = S[j * ld + j];
+      if (!(d0 > piv * s0[j])) return false;
+      sd[j] = d0;
+      si[j] = Scalar(1) / d0;
     }
-    for (Eigen::Index i = 0; i < kr; ++i) y[i] *= sinv_(i);
-    for (Eigen::Index i = kr - 1; i >= 0; --i) {
-      Scalar t = y[i];
-      for (Eigen::Index l = i + 1; l < kr; ++l) t -= C(l, i) * y[l];
-      y[i] = t;
+    for (Eigen::Index i = 0; i < kr; ++i) y[i] *= si[i];
+    // C^T y: by rows of C (strided), so that y_i is final after one product with y_(i+1)
+    for (Eigen::Index i = kr - 1; i > 0; --i) {
+      const Scalar yi = y[i];
+      for (Eigen::Index l = 0; l < i; ++l) y[l] -= S[l * ld + i] * yi;
     }
     return true;
   }
@@ -509,6 +756,7 @@ class WarmGuess {
   Scalar tol_ = Scalar(1e-9);
   Eigen::Index n_ = 0, m_ = 0;
   VecN x_, d_, v_, r_, z_, bw_, e1_, dx_, w_, dm_;
+  VecN fm_;  // diagonal path: 1 on F, 0 on B
   Eigen::Matrix<Scalar, M, 1> ax_, yrow_;
   // state of each variable, free variables, rows of W, Cholesky factor of H_FF,
   // V = K^{-1} A_WF^T, Schur complement factor
@@ -516,6 +764,7 @@ class WarmGuess {
   MatL Kf_;
   VecN kinv_;            // 1 / diagonal of Kf_
   VecN sd_, sinv_;       // D of the Schur complement's factor C D C^T, and 1 / D
+  VecN sd0_;             // the diagonal of S before the factorization (the pivot test)
   bool k_is_l_ = false;  // the factor of H_FF is the solver's L (no variable fixed), not Kf_
   bool point_ = false;   // the last verify computed x_ (the minimizer over its W) before deciding
   Eigen::Index kr_ = 0;  // rows of the last W
