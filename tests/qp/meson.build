@@ -14,6 +14,10 @@ qp_fixed_solver = static_library('qp_fixed_solver', 'qp_fixed_solver.cpp', depen
 test_qp_guess = executable('test_qp_guess', 'test_qp_warm_guess.cpp', 'test_qp_cold_guess.cpp',
   link_with: [test_main, qp_fixed_solver], dependencies: [test_deps, predik_lib_dep], cpp_args: test_args)
 test('qp_guess', test_qp_guess, suite: 'qp', timeout: 300)
+# the warm guess's diagonal-H path: every remainder of the vector width, huge finite bounds
+test_qp_warm_diagonal = executable('test_qp_warm_diagonal', 'test_qp_warm_diagonal.cpp',
+  link_with: test_main, dependencies: [test_deps, predik_lib_dep], cpp_args: test_args)
+test('qp_warm_diagonal', test_qp_warm_diagonal, suite: 'qp')
 
 if nlopt_dep.found()
   test_qp = executable('test_qp', 'test_qp_random.cpp', 'test_qp_invalid.cpp', 'test_qp_reference.cpp',
