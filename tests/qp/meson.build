@@ -23,6 +23,10 @@ test('qp_nomalloc', test_qp_nomalloc, suite: 'qp')
 test_qp_guess = executable('test_qp_guess', 'test_qp_warm_guess.cpp', 'test_qp_cold_guess.cpp',
   link_with: [test_main, test_solvers], dependencies: [test_deps, predik_lib_dep], cpp_args: nomalloc_args)
 test('qp_guess', test_qp_guess, suite: 'qp', timeout: 300)
+# the warm guess's diagonal-H path: every remainder of the vector width, huge finite bounds
+test_qp_warm_diagonal = executable('test_qp_warm_diagonal', 'test_qp_warm_diagonal.cpp',
+  link_with: test_main, dependencies: [test_deps, predik_lib_dep], cpp_args: test_args)
+test('qp_warm_diagonal', test_qp_warm_diagonal, suite: 'qp')
 
 if nlopt_dep.found()
   test_qp = executable('test_qp', 'test_qp_random.cpp', 'test_qp_invalid.cpp', 'test_qp_reference.cpp',
