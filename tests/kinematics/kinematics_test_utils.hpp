@@ -26,6 +26,13 @@ inline Eigen::Vector3d random_vector(Rng& rng, double scale = 1.0) {
   return Eigen::Vector3d(uniform(rng, -scale, scale), uniform(rng, -scale, scale), uniform(rng, -scale, scale));
 }
 
+/// A random spatial vector (angular part, then linear part), each part as random_vector.
+inline Eigen::Matrix<double, 6, 1> random_vec6(Rng& rng, double scale = 1.0) {
+  Eigen::Matrix<double, 6, 1> v;
+  v << random_vector(rng, scale), random_vector(rng, scale);
+  return v;
+}
+
 inline Eigen::Vector3d random_unit(Rng& rng) {
   Eigen::Vector3d v;
   do v = random_vector(rng);

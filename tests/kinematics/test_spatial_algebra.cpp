@@ -10,14 +10,6 @@ using namespace predik::test;
 using Mat6 = Eigen::Matrix<double, 6, 6>;
 using Vec6 = Eigen::Matrix<double, 6, 1>;
 
-namespace {
-Vec6 random_vec6(Rng& rng, double s = 1.0) {
-  Vec6 v;
-  v << random_vector(rng, s), random_vector(rng, s);
-  return v;
-}
-}  // namespace
-
 TEST_CASE("skew, cross6, motion_cross, A (Eq. 26) and its inverse (Eq. 27)") {
   Rng rng(1);
   for (int trial = 0; trial < 50; ++trial) {

@@ -11,12 +11,6 @@ using Mat6 = Eigen::Matrix<double, 6, 6>;
 using Vec6 = Eigen::Matrix<double, 6, 1>;
 
 namespace {
-Vec6 random_vec6(Rng& rng, double s = 1.0) {
-  Vec6 v;
-  v << random_vector(rng, s), random_vector(rng, s);
-  return v;
-}
-
 /// A(t) = A0 * exp-motion, sampled analytically: a transform moving with
 /// body velocity v(t) = sum v_k t^k / k! is not closed-form, so the block
 /// derivative test integrates A' = A [v x6] with a fine RK4 and compares the
