@@ -30,7 +30,7 @@ struct HessianFactor {
   MatNN Hc;                 ///< the H of the factor (for the bitwise reuse test)
   VecN dinv;                ///< 1 / L_ii
   VecN hinv;                ///< 1 / L_ii^2 = 1 / (H_ii + rho) (only when `diag`)
-  VecN hd;                  ///< the diagonal of H (only when `diag`)
+  VecN hd;                  ///< Hc's diagonal, contiguous for the warm guess's sweep (only when `diag`)
   bool diag = false;        ///< H diagonal
   bool declared = false;    ///< the factor is of an H declared diagonal (only its diagonal read)
   bool valid = false;       ///< a factor is stored
