@@ -1,7 +1,7 @@
 # build/python/predik/ holds the module and a copy of __init__.py, so that the
 # tests import the package from the build tree (PYTHONPATH=build/python).
 predik_ext = py.extension_module('_predik',
-  files('../src/module.cpp', '../src/ik.cpp', '../src/retarget.cpp'),
+  files('../src/module.cpp', '../src/qp.cpp', '../src/ik.cpp', '../src/retarget.cpp'),
   dependencies: [predik_lib_dep, pybind11_dep, py.dependency()],
   gnu_symbol_visibility: 'hidden',
   install: true,

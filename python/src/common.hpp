@@ -82,6 +82,7 @@ struct Robot {
 /// Loads a URDF file; FileMissing when it does not exist, BadValue for a bad description.
 std::unique_ptr<Robot> load_robot_file(const std::string& path);
 
+void bind_qp(py::module_& m);
 void bind_ik(py::module_& m);
 void bind_retarget(py::module_& m);
 
