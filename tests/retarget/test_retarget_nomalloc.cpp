@@ -1,18 +1,30 @@
 // The retargeting hot path does not touch the heap: the task reference read
 // from the resampled motion, and a whole Newmark IK step on the shipped humanoid
 // with it. (A dedicated program: EIGEN_RUNTIME_NO_MALLOC changes Eigen's inline
-// functions, so it must not share a binary with other TUs.)
+// functions, so it must not share a binary with files compiled without it; the
+// retargeting run it starts from and the Newmark IK are in
+// test_retarget_nomalloc_run.cpp, the solver in the library test_solvers.)
 #define EIGEN_RUNTIME_NO_MALLOC
 #include <Eigen/Core>
 
 #include <doctest/doctest.h>
 
+#include "../qp/test_solvers.hpp"
+
 #include "predik/multibody/urdf.hpp"
 #include "predik/retarget/resample.hpp"
-#include "predik/retarget/driver.hpp"
+#include "predik/retarget/retarget_ik.hpp"
 #include "predik/retarget/valve_demo.hpp"
 
 using namespace predik;
+
+namespace predik {
+extern template class PredictiveIK<KinematicTree<double>, NewmarkBeta<double>, ActiveSetSolver<double>>;
+}
+namespace predik::test {
+RetargetResult nomalloc_pre_roll_run(const KinematicTree<double>& robot, const ResampledMotion& targets,
+                                     const RetargetOptions& o);
+}
 
 TEST_CASE("retarget hot path: the reference and a Newmark step do not allocate") {
   const KinematicTree<double> robot = load_urdf_file(std::string(PREDIK_SOURCE_DIR) + "/data/robots/hrp4_upper.urdf");
@@ -21,7 +33,7 @@ TEST_CASE("retarget hot path: the reference and a Newmark step do not allocate")
   const ResampledMotion targets = resample(valve_demo(v), 0.005);
   RetargetOptions o;
   o.pre_roll = 0.5;
-  const RetargetResult limits = retarget(robot, targets, o);
+  const RetargetResult limits = test::nomalloc_pre_roll_run(robot, targets, o);
   const Eigen::VectorXd q0 = limits.q.row(0).transpose();
 
   detail::ResampledReference ref{&targets, 1, false};
