@@ -2,7 +2,9 @@
 // ActiveSetSolver warm-started solve, state update) for each method on the
 // planar arm of Sec. IV, the whole 800-step planar run with Newmark, and
 // Newmark / B-spline steps on a Panda tracking a moving 6-D pose, as a
-// compile-time 7-DoF SerialChain and as a KinematicTree loaded from URDF.
+// compile-time 7-DoF SerialChain and as a KinematicTree loaded from URDF, and
+// on JVRC-1's two wrists (6-D poses) with the QP restricted to the joints of
+// the waist and both arms.
 #include <benchmark/benchmark.h>
 
 #include <cmath>
@@ -15,6 +17,7 @@
 #include "predik/trajectory/trajectory.hpp"
 #if defined(PREDIK_HAS_URDFDOM) && __has_include("predik/multibody/urdf.hpp")
 #include "predik/multibody/urdf.hpp"
+#include "predik/retarget/joint_selection.hpp"
 #define PREDIK_BENCH_URDF 1
 #endif
 
@@ -311,6 +314,143 @@ BENCHMARK(BM_panda_urdf_newmark);
 BENCHMARK(BM_panda_urdf_newmark_eliminated);
 BENCHMARK(BM_panda_urdf_bspline);
 BENCHMARK(BM_panda_urdf_bspline_eliminated);
+
+// ---- JVRC-1, both wrists as 6-D poses, QP on the waist and arms --------------------------------
+/// JVRC-1 (data/robots/jvrc1.urdf) reduced to the coordinates on the root paths of both wrists (the
+/// waist and both arms, 17; task_path_coordinates), every other joint fixed at the middle of its
+/// limits (fix_joints), as the retargeting driver does; q0: the kept joints at mid-range.
+struct Jvrc1Arms {
+  KinematicTree<double> model;
+  Eigen::VectorXd q0;
+};
+
+const Jvrc1Arms& jvrc1_arms() {
+  static const Jvrc1Arms arms = [] {
+    const KinematicTree<double> full = load_urdf_file(std::string(PREDIK_SOURCE_DIR) + "/data/robots/jvrc1.urdf");
+    Eigen::VectorXd mid = Eigen::VectorXd::Zero(full.nv());
+    for (Eigen::Index i = 0; i < full.nv(); ++i)
+      if (std::isfinite(full.position_lower()[i]) && std::isfinite(full.position_upper()[i]))
+        mid[i] = 0.5 * (full.position_lower()[i] + full.position_upper()[i]);
+    const auto keep = task_path_coordinates(full, {full.frame_index("R_WRIST_Y_S"), full.frame_index("L_WRIST_Y_S")});
+    Jvrc1Arms a{fix_joints(full, mid, keep), Eigen::VectorXd(Eigen::Index(keep.size()))};
+    for (std::size_t i = 0; i < keep.size(); ++i) a.q0[Eigen::Index(i)] = mid[keep[i]];
+    return a;
+  }();
+  return arms;
+}
+
+/// The two JVRC-1 runs. reach (4.19 s): each wrist moves from its start pose 0.3 m forward, 0.5 m outward
+/// and 0.1 m up and back, 0.5 (1 - cos 1.5 t) of the way, rolling 0.3 rad about the world z axis on the way;
+/// the target leaves the arm's workspace (tracking error up to 0.37 m), so the arm joints stop at their
+/// position and velocity limits (the robot's own) and leave them on the way back. circle (4 s): the run of
+/// dump_ik_qps's JVRC-1 sequences, each wrist on a circle of radius 0.15 m in the y-z plane at 3 rad/s (the
+/// two 1.5 rad apart) around its start pose with a roll of 0.2 sin(0.3 t), and the velocity limits scaled by
+/// 0.03, so that about 22 limit rows are active at every step.
+enum class Jvrc1Run { reach, circle };
+
+Task<double> jvrc1_wrist_task(const KinematicTree<double>& model, const Eigen::VectorXd& q0, const std::string& frame,
+                              Jvrc1Run run, double side) {
+  KinematicTreeData<double> d(model);
+  forward_kinematics(model, d, q0);
+  const Transform<double> start = frame_placement(model, d, model.frame_index(frame));
+  auto z_roll = [](double angle) {
+    double s, c;
+    detail::sincos(angle, s, c);
+    Eigen::Matrix3d rz;
+    rz << c, -s, 0, s, c, 0, 0, 0, 1;
+    return rz;
+  };
+  if (run == Jvrc1Run::reach) {
+    const Eigen::Vector3d to(0.3, 0.5 * side, 0.1);
+    return Task<double>(
+        frame, TaskKind::pose,
+        [start, to, z_roll](const double& t, TaskReference<double>& out) {
+          const double w = 1.5;
+          double s, c;
+          detail::sincos(w * t, s, c);
+          const double a = 0.5 * (1.0 - c), da = 0.5 * w * s;
+          out.pose.p = start.p + a * to;
+          out.pose.R.noalias() = z_roll(0.3 * a) * start.R;
+          out.velocity << 0, 0, 0.3 * da, da * to;
+        },
+        10.0, 1000.0);
+  }
+  const double phase = side > 0 ? 1.5 : 0.0;
+  return Task<double>(
+      frame, TaskKind::pose,
+      [start, phase, z_roll](const double& t, TaskReference<double>& out) {
+        const double r = 0.15, w = 3.0, wz = 0.3;
+        double ss, cs, sz, cz, sp, cp;
+        detail::sincos(w * t + phase, ss, cs);
+        detail::sincos(wz * t, sz, cz);
+        detail::sincos(phase, sp, cp);
+        out.pose.p = start.p + Eigen::Vector3d(0, r * (ss - sp), r * (cs - cp));
+        out.pose.R.noalias() = z_roll(0.2 * sz) * start.R;
+        out.velocity << 0, 0, 0.2 * wz * cz, 0, r * w * cs, -r * w * ss;
+      },
+      10.0, 1000.0);
+}
+
+/// One warm-started step per iteration along the run (restarted from q0 at rest at its end).
+template <class Param>
+void jvrc1_step(benchmark::State& state, Param param, bool eliminate, Jvrc1Run run) {
+  const Jvrc1Arms& arms = jvrc1_arms();
+  const KinematicTree<double>& model = arms.model;
+  using IK = PredictiveIK<KinematicTree<double>, Param, ActiveSetSolver<double>>;
+  typename IK::Settings s;
+  s.eliminate_slack = eliminate;
+  const Eigen::Index n = model.nv();
+  s.velocity_weight = Eigen::VectorXd::Constant(n, 1e-3);
+  s.acceleration_weight = Eigen::VectorXd::Constant(n, 1e-4);
+  if (run == Jvrc1Run::circle) s.velocity_limit = 0.03 * model.velocity_limit();
+  IK ik(model, param,
+        {jvrc1_wrist_task(model, arms.q0, "R_WRIST_Y_S", run, -1.0),
+         jvrc1_wrist_task(model, arms.q0, "L_WRIST_Y_S", run, 1.0)},
+        s);
+  const int steps = run == Jvrc1Run::reach ? 838 : 800;
+  const Eigen::VectorXd zero = Eigen::VectorXd::Zero(n);
+  ik.reset(0.0, arms.q0, zero, zero);
+  int k = 0;
+  long failures = 0, iterations = 0, active = 0;
+  for (auto _ : state) {
+    if (k == steps) {
+      state.PauseTiming();
+      ik.reset(0.0, arms.q0, zero, zero);
+      k = 0;
+      state.ResumeTiming();
+    }
+    auto r = ik.step();
+    failures += r.status == QpStatus::optimal ? 0 : 1;
+    iterations += r.iterations;
+    benchmark::DoNotOptimize(r);
+    ++k;
+    const auto& rows = ik.result().active_rows;  // (a few ns; the limits are rows, the bounds infinite)
+    for (Eigen::Index j = 0; j < rows.size(); ++j)
+      active += rows(j) == ActiveSide::lower || rows(j) == ActiveSide::upper;
+  }
+  state.counters["failures"] = double(failures);
+  state.counters["iters"] = benchmark::Counter(double(iterations), benchmark::Counter::kAvgIterations);
+  state.counters["active"] = benchmark::Counter(double(active), benchmark::Counter::kAvgIterations);
+  state.SetLabel("nv=" + std::to_string(n) + " n=" + std::to_string(ik.num_variables()) +
+                 " m=" + std::to_string(ik.num_rows()));
+}
+
+const NewmarkBeta<> jvrc1_newmark(0.005, 0.5, 11.0 / 12.0);
+const CubicBSpline<5, 8> jvrc1_bspline(0.005, 0.02);
+void BM_jvrc1_newmark(benchmark::State& s) { jvrc1_step(s, jvrc1_newmark, false, Jvrc1Run::reach); }
+void BM_jvrc1_newmark_eliminated(benchmark::State& s) { jvrc1_step(s, jvrc1_newmark, true, Jvrc1Run::reach); }
+void BM_jvrc1_bspline(benchmark::State& s) { jvrc1_step(s, jvrc1_bspline, false, Jvrc1Run::reach); }
+void BM_jvrc1_bspline_eliminated(benchmark::State& s) { jvrc1_step(s, jvrc1_bspline, true, Jvrc1Run::reach); }
+void BM_jvrc1_circle_newmark(benchmark::State& s) { jvrc1_step(s, jvrc1_newmark, false, Jvrc1Run::circle); }
+void BM_jvrc1_circle_bspline(benchmark::State& s) { jvrc1_step(s, jvrc1_bspline, false, Jvrc1Run::circle); }
+void BM_jvrc1_circle_bspline_eliminated(benchmark::State& s) { jvrc1_step(s, jvrc1_bspline, true, Jvrc1Run::circle); }
+BENCHMARK(BM_jvrc1_newmark);
+BENCHMARK(BM_jvrc1_newmark_eliminated);
+BENCHMARK(BM_jvrc1_bspline);
+BENCHMARK(BM_jvrc1_bspline_eliminated);
+BENCHMARK(BM_jvrc1_circle_newmark);
+BENCHMARK(BM_jvrc1_circle_bspline);
+BENCHMARK(BM_jvrc1_circle_bspline_eliminated);
 #endif
 
 }  // namespace
