@@ -2,14 +2,19 @@
 // (one JSON file per run: an array of problems in the `predik qp` layout, docs/qp.md), for
 // bench/bench_qp.cpp and tests/qp/test_qp_sequences.cpp:
 //
-//   planar4_{standard,explicit,newmark,bspline}  the planar experiment (src/planar4_experiment.hpp)
+//   planar4_{standard,explicit,newmark,bspline}  the planar experiment (predik/experiments/planar4.hpp)
 //   panda_{newmark,bspline}                      Panda (data/robots/panda.urdf), 6-D pose of panda_link8
 //   jvrc1_{newmark,bspline}                      JVRC-1 (data/robots/jvrc1.urdf), 6-D pose of both wrists
+//   jvrc1_arms_newmark                           the same on the 17 joints of the waist and both arms (the
+//                                                wrists' root paths; the others fixed at mid-range)
+//   jvrc1_arms_bspline_eliminated                the same with B-splines, the slacks substituted into the
+//                                                cost (eliminate_slack)
 //
 // Each run is simulated once to find the stretch of `length` steps where the active set changes
 // most (limits engaging and releasing), then again to write that stretch.
 //
-//   dump_ik_qps [OUT_DIR]      (default: PREDIK_SOURCE_DIR/tests/data/qp_sequences)
+//   dump_ik_qps [OUT_DIR [PREFIX]]   OUT_DIR: default PREDIK_SOURCE_DIR/tests/data/qp_sequences;
+//                                    PREFIX: only the files whose name starts with it
 #include <algorithm>
 #include <charconv>
 #include <cmath>
@@ -21,10 +26,11 @@
 #include <string>
 #include <vector>
 
-#include "planar4_experiment.hpp"
+#include "predik/experiments/planar4.hpp"
 #include "predik/ik/ik.hpp"
 #include "predik/multibody/urdf.hpp"
 #include "predik/qp/active_set.hpp"
+#include "predik/retarget/joint_selection.hpp"
 #include "predik/trajectory/trajectory.hpp"
 
 using namespace predik;
@@ -111,10 +117,15 @@ std::string to_json(const Problem& p, const std::string& name) {
   return o;
 }
 
+/// Only the runs whose file name starts with this (dump_ik_qps's second argument; empty: all).
+std::string only_prefix;
+
 /// Runs `steps` steps of the IK made by `make`, scores each window of `length` steps by the
 /// changes of the active count, and writes the best window (rerun from the start) to `path`.
+
 template <class Make>
 void dump(const std::string& path, const std::string& name, Make make, int steps, int length) {
+  if (std::filesystem::path(path).filename().string().rfind(only_prefix, 0) != 0) return;
   std::vector<int> count;
   {
     auto ik = make();
@@ -187,19 +198,37 @@ Task<double> circle_task(const KinematicTree<double>& model, const Eigen::Vector
       10.0, 1000.0);
 }
 
+/// How robot() sets up the QP: its variables and the form of the tracking terms.
+struct RunForm {
+  bool task_paths = false;  ///< only the coordinates on the task frames' root paths (the others fixed at the start)
+  bool eliminate = false;   ///< eliminate_slack
+};
+
 /// A URDF robot tracking circles with the given frames; velocity limits scaled by `vscale` so
 /// that they engage along the run.
 template <class Param>
 void robot(const std::string& dir, const std::string& file, const std::string& tag,
            const std::vector<std::string>& frames,
            const std::function<Eigen::VectorXd(const KinematicTree<double>&)>& start, Param param, const char* pname,
-           double r, double w, double vscale, int steps, int length) {
-  const KinematicTree<double> model = load_urdf_file(std::string(PREDIK_SOURCE_DIR) + "/data/robots/" + file);
+           double r, double w, double vscale, int steps, int length, RunForm form = {}) {
+  const KinematicTree<double> full = load_urdf_file(std::string(PREDIK_SOURCE_DIR) + "/data/robots/" + file);
+  const Eigen::VectorXd q_full = start(full);
+  std::vector<Eigen::Index> keep;
+  if (form.task_paths) {
+    std::vector<std::size_t> links;
+    for (const auto& f : frames) links.push_back(full.frame_index(f));
+    keep = task_path_coordinates(full, links);
+  } else {
+    for (Eigen::Index c = 0; c < full.nv(); ++c) keep.push_back(c);
+  }
+  const KinematicTree<double> model = form.task_paths ? fix_joints(full, q_full, keep) : full;
   using IK = PredictiveIK<KinematicTree<double>, Param, ActiveSetSolver<double>>;
   const Eigen::Index n = model.nv();
-  const Eigen::VectorXd q0 = start(model);
+  Eigen::VectorXd q0(n);
+  for (Eigen::Index i = 0; i < n; ++i) q0[i] = q_full[keep[std::size_t(i)]];
   auto make = [&] {
     typename IK::Settings s;
+    s.eliminate_slack = form.eliminate;
     s.velocity_weight = Eigen::VectorXd::Constant(n, 1e-3);
     s.acceleration_weight = Eigen::VectorXd::Constant(n, 1e-4);
     s.velocity_limit = vscale * model.velocity_limit();
@@ -211,7 +240,8 @@ void robot(const std::string& dir, const std::string& file, const std::string& t
     ik.reset(0.0, q0, zero, zero);
     return ik;
   };
-  dump(dir + "/" + tag + "_" + pname + ".json", tag + " " + pname, make, steps, length);
+  const std::string name = tag + "_" + pname + (form.eliminate ? "_eliminated" : "");
+  dump(dir + "/" + name + ".json", tag + " " + pname + (form.eliminate ? " eliminated" : ""), make, steps, length);
 }
 
 }  // namespace
@@ -220,6 +250,7 @@ int main(int argc, char** argv) {
   try {
     const std::string dir = argc > 1 ? argv[1] : std::string(PREDIK_SOURCE_DIR) + "/tests/data/qp_sequences";
     std::filesystem::create_directories(dir);
+    if (argc > 2) only_prefix = argv[2];
     planar(dir, p4::Method::standard, Euler<>(0.005));
     planar(dir, p4::Method::explicit_step, ExplicitNextStep<>(0.005));
     planar(dir, p4::Method::newmark, NewmarkBeta<>(0.005, 0.5, 11.0 / 12.0));
@@ -243,6 +274,12 @@ int main(int argc, char** argv) {
     robot(dir, "jvrc1.urdf", "jvrc1", hands, jq0, NewmarkBeta<>(0.005, 0.5, 11.0 / 12.0), "newmark", 0.15, 3.0, 0.03,
           800, 40);
     robot(dir, "jvrc1.urdf", "jvrc1", hands, jq0, CubicBSpline<5, 8>(0.005, 0.02), "bspline", 0.15, 3.0, 0.03, 800, 5);
+    robot(dir, "jvrc1.urdf", "jvrc1_arms", hands, jq0, NewmarkBeta<>(0.005, 0.5, 11.0 / 12.0), "newmark", 0.15, 3.0,
+          0.03, 800, 40, {.task_paths = true});
+    // (not dumped: the same B-spline run in the slack form, 130 variables: along its stretch, steps 61-65,
+    // the cold and the warm solve of step 64 end 3e-8 of the objective apart, over test_qp_sequences' 1e-8)
+    robot(dir, "jvrc1.urdf", "jvrc1_arms", hands, jq0, CubicBSpline<5, 8>(0.005, 0.02), "bspline", 0.15, 3.0, 0.03, 800,
+          8, {.task_paths = true, .eliminate = true});
   } catch (const std::exception& e) {
     std::fprintf(stderr, "dump_ik_qps: %s\n", e.what());
     return 1;

@@ -42,7 +42,7 @@ std::vector<predik::QpProblem<double>> read_sequence(const std::string& path) {
 
 TEST_CASE("dumped IK QP sequences: cold and warm solves are optimal, KKT <= 1e-9") {
   const auto files = sequence_files();
-  REQUIRE(files.size() == 8);
+  REQUIRE(files.size() == 10);
   int problems = 0, active = 0;
   for (const auto& file : files) {
     const auto seq = read_sequence(file);
