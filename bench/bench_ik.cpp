@@ -424,9 +424,12 @@ void jvrc1_step(benchmark::State& state, Param param, bool eliminate, Jvrc1Run r
     iterations += r.iterations;
     benchmark::DoNotOptimize(r);
     ++k;
-    const auto& rows = ik.result().active_rows;  // (a few ns; the limits are rows, the bounds infinite)
-    for (Eigen::Index j = 0; j < rows.size(); ++j)
-      active += rows(j) == ActiveSide::lower || rows(j) == ActiveSide::upper;
+    // active limit sides (bounds for Newmark, rows for B-splines; about 0.1 us)
+    const auto& res = ik.result();
+    for (Eigen::Index i = 0; i < res.active_bounds.size(); ++i)
+      active += res.active_bounds(i) == ActiveSide::lower || res.active_bounds(i) == ActiveSide::upper;
+    for (Eigen::Index j = 0; j < res.active_rows.size(); ++j)
+      active += res.active_rows(j) == ActiveSide::lower || res.active_rows(j) == ActiveSide::upper;
   }
   state.counters["failures"] = double(failures);
   state.counters["iters"] = benchmark::Counter(double(iterations), benchmark::Counter::kAvgIterations);
