@@ -6,7 +6,7 @@
 kinematics_build = get_option('b_sanitize') == 'none' ? ['optimization=1'] : []
 kinematics_tests = {
   'kinematics_spatial_cmtm': ['test_spatial_cmtm.cpp', 'test_spatial_algebra.cpp'],
-  'kinematics_jacobians_chain': ['test_jacobians_chain.cpp'],
+  'kinematics_jacobians_chain': ['test_jacobians_chain.cpp', 'test_jacobians_chain_closed_form.cpp'],
   'kinematics_jacobians_tree': ['test_jacobians_tree.cpp'],
   'kinematics_jacobians_tree_cmtm': ['test_jacobians_tree_cmtm.cpp', 'test_jacobians_tree_mimic.cpp'],
   'kinematics_tree': ['test_tree.cpp'],
@@ -37,7 +37,7 @@ if urdfdom_dep.found()
     avx2_tests = {
       'kinematics_vector_path_avx2': ['test_vector_path.cpp'],
       'kinematics_vector_path_tree_avx2': ['test_vector_path_tree.cpp'],
-      'kinematics_jacobians_chain_avx2': ['test_jacobians_chain.cpp'],
+      'kinematics_jacobians_chain_avx2': ['test_jacobians_chain.cpp', 'test_jacobians_chain_closed_form.cpp'],
       'kinematics_jacobians_tree_avx2': ['test_jacobians_tree.cpp'],
       'kinematics_jacobians_tree_cmtm_avx2': ['test_jacobians_tree_cmtm.cpp', 'test_jacobians_tree_mimic.cpp'],
       'kinematics_fast_paths_avx2': ['test_fast_paths.cpp'],
