@@ -13,6 +13,7 @@ endif
 if urdfdom_dep.found()
   test_retarget_nomalloc = executable('test_retarget_nomalloc',
     'test_retarget_nomalloc.cpp', 'test_retarget_nomalloc_run.cpp', 'test_retarget_nomalloc_methods.cpp',
+    'test_retarget_nomalloc_newmark.cpp',
     link_with: [test_main, test_solvers], dependencies: [test_deps, predik_urdf_dep], cpp_args: test_args)
   test('retarget_nomalloc', test_retarget_nomalloc, suite: 'retarget')
 endif

@@ -2,8 +2,9 @@
 // from the resampled motion, and a whole Newmark IK step on the shipped humanoid
 // with it. (A dedicated program: EIGEN_RUNTIME_NO_MALLOC changes Eigen's inline
 // functions, so it must not share a binary with files compiled without it; the
-// retargeting run it starts from and the Newmark IK are in
-// test_retarget_nomalloc_run.cpp, the solver in the library test_solvers.)
+// retargeting run it starts from is in test_retarget_nomalloc_run.cpp, the IKs
+// in test_retarget_nomalloc_{newmark,methods}.cpp, the solver in the library
+// test_solvers.)
 #define EIGEN_RUNTIME_NO_MALLOC
 #include <Eigen/Core>
 

@@ -1,9 +1,9 @@
 // The retargeting run that the allocation test of test_retarget_nomalloc.cpp
-// starts from (its limits and first posture), in a file of its own, with the
-// Newmark IK that the test steps. The IKs of the other methods, which
-// retarget() also needs, are in test_retarget_nomalloc_methods.cpp, and the
-// solver in the library test_solvers. Compiled with EIGEN_RUNTIME_NO_MALLOC,
-// as every file of the program.
+// starts from (its limits and first posture), in a file of its own. The IKs
+// that retarget() needs are in test_retarget_nomalloc_methods.cpp (standard,
+// B-spline) and test_retarget_nomalloc_newmark.cpp (Newmark, the one the test
+// steps), the solver in the library test_solvers. Compiled with
+// EIGEN_RUNTIME_NO_MALLOC, as every file of the program.
 #define EIGEN_RUNTIME_NO_MALLOC
 #include <Eigen/Core>
 
@@ -14,13 +14,11 @@
 
 namespace predik {
 extern template class PredictiveIK<KinematicTree<double>, Euler<double>, ActiveSetSolver<double>>;
+extern template class PredictiveIK<KinematicTree<double>, NewmarkBeta<double>, ActiveSetSolver<double>>;
 extern template class PredictiveIK<KinematicTree<double>, CubicBSpline<5, 8, double>, ActiveSetSolver<double>>;
 }  // namespace predik
 
 #include "predik/retarget/driver.hpp"
-
-template class predik::PredictiveIK<predik::KinematicTree<double>, predik::NewmarkBeta<double>,
-                                    predik::ActiveSetSolver<double>>;
 
 namespace predik::test {
 
