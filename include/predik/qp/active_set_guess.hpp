@@ -9,6 +9,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <cstring>
 #include <limits>
 
 #include "predik/qp/active_set_factor.hpp"
@@ -27,6 +28,11 @@ class WarmGuess {
   using Result = QpResult<Scalar, N, M>;
   using VecN = Eigen::Matrix<Scalar, N, 1>;
   using MatNN = Eigen::Matrix<Scalar, N, N>;
+  /// Rows of padding after the n rows of S_ and the n entries of r_ (schur: whole packets of four).
+  static constexpr int kPad = 4;
+  static constexpr int NP = N == Eigen::Dynamic ? Eigen::Dynamic : N + kPad;
+  using VecP = Eigen::Matrix<Scalar, NP, 1>;
+  using MatP = Eigen::Matrix<Scalar, NP, N>;
   using MatL = Eigen::Matrix<Scalar, N, N, (N == 1) ? Eigen::ColMajor : Eigen::RowMajor>;
   /// The rows of A are contiguous (every shape but a single variable): the diagonal path reads them in place.
   static constexpr bool kRowMajorA = bool(Problem::MatrixMN::IsRowMajor);
@@ -39,7 +45,7 @@ class WarmGuess {
     x_.resize(nn);
     d_.resize(nn);
     v_.resize(nn);
-    r_.resize(nn);
+    r_.setZero(nn + kPad);
     z_.resize(nn);
     bw_.resize(nn);
     e1_.resize(nn);
@@ -56,7 +62,7 @@ class WarmGuess {
     wrow_.resize(nn);
     Kf_.resize(nn, nn);
     V_.resize(nn, nn);
-    S_.resize(nn, nn);
+    S_.setZero(nn + kPad, nn);
   }
 
   /// Warm-start fast path ("guess and verify"). Takes the working set W of `res`
@@ -87,28 +93,19 @@ class WarmGuess {
     // --- W: fixed variables (fix_: 0 free, 1 lower, -1 upper, 2 equality) and rows ---
     Eigen::Index f = 0, nb = 0;
     const bool dpath = kRowMajorA && hf.diag;  // verify_diagonal: its masks dm_ and fm_ here too
-    for (Eigen::Index i = 0; i < n; ++i) {
-      const ActiveSide as = res.active_bounds(i);
-      const Scalar l = p.lb(i), u = p.ub(i);
-      int st = 0;
-      if (l == u)
-        st = 2;
-      else if (as == ActiveSide::lower && l > -inf)
-        st = 1;
-      else if (as == ActiveSide::upper && u < inf)
-        st = -1;
-      fix_(i) = st;
-      if (st == 0) {
-        free_(f++) = int(i);
-        x_(i) = Scalar(0);
-      } else {
-        fixed_(nb++) = int(i);
-        x_(i) = st == -1 ? u : l;
-      }
+    if (no_bound_in_w(p, res)) {
+      // every variable free (the common warm IK step): the masks in whole-vector copies
+      f = n;
+      fix_.head(n).setZero();
+      x_.head(n).setZero();
       if (dpath) {
-        dm_(i) = st == 0 ? hf.hinv(i) : Scalar(0);
-        fm_(i) = st == 0 ? Scalar(1) : Scalar(0);
+        dm_.head(n) = hf.hinv.head(n);
+        fm_.head(n).setOnes();
+      } else {
+        for (Eigen::Index i = 0; i < n; ++i) free_(i) = int(i);
       }
+    } else {
+      classify_bounds(p, hf, res, dpath, f, nb);
     }
     // rows of W: act_side_ holds 1 (lower), -1 (upper), 2 (equality) for wrow_
     Eigen::Index kr = 0;
@@ -268,6 +265,54 @@ class WarmGuess {
   }
 
  private:
+  /// No variable is fixed by W: every bound side of res inactive and no lb_i == ub_i (u - l > 0 for
+  /// valid sides; an exact difference, zero only for equal finite values). Reads the sides eight at a time.
+  static bool no_bound_in_w(const Problem& p, const Result& res) {
+    const Eigen::Index n = p.num_variables();
+    if (n == 0) return true;
+    const unsigned char* sides = reinterpret_cast<const unsigned char*>(res.active_bounds.data());
+    std::uint64_t any = 0;
+    Eigen::Index i = 0;
+    for (; i + 8 <= n; i += 8) {
+      std::uint64_t w;
+      std::memcpy(&w, sides + i, 8);
+      any |= w;
+    }
+    for (; i < n; ++i) any |= sides[i];
+    return any == 0 && (p.ub - p.lb).minCoeff() > Scalar(0);
+  }
+
+  /// The bounds of W, one variable at a time: fix_ (0 free, 1 lower, -1 upper, 2 equality), the
+  /// free and fixed lists, x_ on the fixed variables (zero on the free ones) and, for the diagonal
+  /// path (dpath), its masks dm_ and fm_.
+  void classify_bounds(const Problem& p, const HessianFactor<Scalar, N>& hf, const Result& res, bool dpath,
+                       Eigen::Index& f, Eigen::Index& nb) {
+    const Scalar inf = std::numeric_limits<Scalar>::infinity();
+    for (Eigen::Index i = 0; i < n_; ++i) {
+      const ActiveSide as = res.active_bounds(i);
+      const Scalar l = p.lb(i), u = p.ub(i);
+      int st = 0;
+      if (l == u)
+        st = 2;
+      else if (as == ActiveSide::lower && l > -inf)
+        st = 1;
+      else if (as == ActiveSide::upper && u < inf)
+        st = -1;
+      fix_(i) = st;
+      if (st == 0) {
+        free_(f++) = int(i);
+        x_(i) = Scalar(0);
+      } else {
+        fixed_(nb++) = int(i);
+        x_(i) = st == -1 ? u : l;
+      }
+      if (dpath) {
+        dm_(i) = st == 0 ? hf.hinv(i) : Scalar(0);
+        fm_(i) = st == 0 ? Scalar(1) : Scalar(0);
+      }
+    }
+  }
+
   /// A hash of the working set marked in res (FNV-1a over the active sides).
   static std::uint64_t signature(const Result& res) {
     std::uint64_t h = 14695981039346656037ull;
@@ -361,7 +406,14 @@ class WarmGuess {
     const Eigen::Index n = n_, m = m_;  // (dm_ and fm_ are set by verify)
     if (nb > 0)                         // e = t_W - A_WB x_B (x_ is zero on F)
       for (Eigen::Index r = 0; r < kr; ++r) bw_(r) -= p.A.row(wrow_(r)).dot(x_.head(n).transpose());
-    gram_rows(p, kr, n);
+    {  // S = A_W diag(dm) A_W^T, r = -A_W diag(dm) g - e over the rows of W in place (no g: r = -e)
+      const Scalar* abase = p.A.data();
+      const Eigen::Index as = p.A.outerStride();
+      const bool g0 = kr == 0 || p.g.cwiseAbs().maxCoeff() == Scalar(0);
+      gram<true>(
+          kr, n, [this, abase, as](Eigen::Index q) { return abase + Eigen::Index(wrow_(q)) * as; }, dm_.data(),
+          g0 ? nullptr : p.g.data(), Scalar(-1));
+    }
     if (!schur(kr)) return false;
     // t = A_W^T y (in e1_), two rows per pass
     if (kr == 0) e1_.head(n).setZero();
@@ -480,11 +532,15 @@ class WarmGuess {
     // --- KKT holds: write the result ---
     res.x.head(n) = x_.head(n);
     res.y_bounds.head(n) = (fm_.head(n).array() - Scalar(1)) * w_.head(n).array();
-    for (Eigen::Index i = 0; i < n; ++i) {
-      const int st = fix_(i);
-      res.active_bounds(i) = st == 0   ? ActiveSide::inactive
-                             : st == 2 ? ActiveSide::equality
-                                       : (st == 1 ? ActiveSide::lower : ActiveSide::upper);
+    if (nb == 0) {
+      res.active_bounds.head(n).setConstant(ActiveSide::inactive);
+    } else {
+      for (Eigen::Index i = 0; i < n; ++i) {
+        const int st = fix_(i);
+        res.active_bounds(i) = st == 0   ? ActiveSide::inactive
+                               : st == 2 ? ActiveSide::equality
+                                         : (st == 1 ? ActiveSide::lower : ActiveSide::upper);
+      }
     }
     write_rows(res, kr);
     res.objective = obj;
@@ -506,67 +562,6 @@ class WarmGuess {
     }
   }
 
-  /// S_(q, r) = a_q^T diag(dm) a_r for q >= r and r_(r) = -a_r^T diag(dm) g - bw_(r), with a_r row
-  /// wrow_(r) of A read in place over its first len entries: blocks of four rows q (from r, the last
-  /// one g) against two rows r scaled by dm as they are loaded, in vector accumulators as gram_lower.
-  void gram_rows(const Problem& p, Eigen::Index kr, Eigen::Index len) {
-    using Pk = Eigen::Array<Scalar, 4, 1>;
-    using Mp = Eigen::Map<const Pk, Eigen::Unaligned>;
-    const Scalar* abase = p.A.data();
-    const Eigen::Index as = p.A.outerStride();
-    const Scalar* dw = dm_.data();
-    const Scalar* gp = p.g.data();
-    const Eigen::Index l4 = len & ~Eigen::Index(3);
-    auto row = [&](Eigen::Index q) -> const Scalar* { return abase + Eigen::Index(wrow_(q)) * as; };
-    for (Eigen::Index r = 0; r < kr; r += 2) {
-      const bool two = r + 1 < kr;
-      const Scalar* v0 = row(r);
-      const Scalar* v1 = two ? row(r + 1) : v0;
-      for (Eigen::Index q = r; q <= kr; q += 4) {
-        auto col = [&](Eigen::Index c) -> const Scalar* { return c < kr ? row(c) : (c == kr ? gp : v0); };
-        const Scalar* a0 = col(q);
-        const Scalar* a1 = col(q + 1);
-        const Scalar* a2 = col(q + 2);
-        const Scalar* a3 = col(q + 3);
-        Pk s0 = Pk::Zero(), s1 = Pk::Zero(), s2 = Pk::Zero(), s3 = Pk::Zero();
-        Pk t0 = Pk::Zero(), t1 = Pk::Zero(), t2 = Pk::Zero(), t3 = Pk::Zero();
-        for (Eigen::Index i = 0; i < l4; i += 4) {
-          const Pk wv = Mp(dw + i);
-          const Pk b0 = Mp(v0 + i) * wv, b1 = Mp(v1 + i) * wv;
-          const Pk c0 = Mp(a0 + i), c1 = Mp(a1 + i), c2 = Mp(a2 + i), c3 = Mp(a3 + i);
-          s0 += c0 * b0;
-          s1 += c1 * b0;
-          s2 += c2 * b0;
-          s3 += c3 * b0;
-          t0 += c0 * b1;
-          t1 += c1 * b1;
-          t2 += c2 * b1;
-          t3 += c3 * b1;
-        }
-        Scalar d0[4] = {s0.sum(), s1.sum(), s2.sum(), s3.sum()};
-        Scalar d1[4] = {t0.sum(), t1.sum(), t2.sum(), t3.sum()};
-        const Scalar* ac[4] = {a0, a1, a2, a3};
-        for (Eigen::Index i = l4; i < len; ++i) {
-          const Scalar b0 = v0[i] * dw[i], b1 = v1[i] * dw[i];
-          for (int c = 0; c < 4; ++c) {
-            d0[c] += ac[c][i] * b0;
-            d1[c] += ac[c][i] * b1;
-          }
-        }
-        for (Eigen::Index c = 0; c < 4 && q + c <= kr; ++c) {
-          const Eigen::Index qc = q + c;
-          if (qc < kr) {
-            S_(qc, r) = d0[c];
-            if (two && qc > r) S_(qc, r + 1) = d1[c];
-          } else {
-            r_(r) = -d0[c] - bw_(r);
-            if (two) r_(r + 1) = -d1[c] - bw_(r + 1);
-          }
-        }
-      }
-    }
-  }
-
   /// Diagonal H on full-length vectors, masked by dm = 1 / L_ii on F and 0 on B (no gather):
   /// v = K^{-1} c with c = -g on F (H_FB = 0), e = t_W - A_WB x_B (x_ is zero on F), and
   /// V = K^{-1} A_WF^T (column r of V_ for row r of W, zero on B).
@@ -582,31 +577,42 @@ class WarmGuess {
     gram_lower(kr, n);
   }
 
-  /// S_(q, r) = V_q . V_r for q >= r and r_(r) = V_r . v - bw_(r), over the first len entries
-  /// of the columns of V_ (v = v_ is column kr of the product): blocks of four columns
-  /// against two, in vector accumulators (explicit SIMD through fixed-size Eigen arrays; a
-  /// plain loop would not vectorize a reduction). A block starts at a multiple of 4 (entries
-  /// above the diagonal come out too and are not read); its columns past v repeat V_r.
-  void gram_lower(Eigen::Index kr, Eigen::Index len) {
+  /// S_(q, r) = sum_i a_q[i] w_i a_r[i] for q >= r over the first len entries of the kr vectors
+  /// a_q = row(q), and r_(r) = sign sum_i a_r[i] w_i h_i - bw_(r) (-bw_(r) when h is null), with
+  /// w = 1 unless kWeighted (the weights scale the two vectors a_r as they are loaded). Blocks of
+  /// four vectors q against two r, then the right-hand side four vectors at a time, in vector
+  /// accumulators (explicit SIMD through fixed-size Eigen arrays; a plain loop would not vectorize a
+  /// reduction); a block's vectors past the last repeat a_r. Only S_(q, r) with q >= r is written.
+  template <bool kWeighted, class RowFn>
+  void gram(Eigen::Index kr, Eigen::Index len, RowFn row, const Scalar* w, const Scalar* h, Scalar sign) {
     using Pk = Eigen::Array<Scalar, 4, 1>;
     using Mp = Eigen::Map<const Pk, Eigen::Unaligned>;
-    const Eigen::Index ld = V_.outerStride();
     const Eigen::Index l4 = len & ~Eigen::Index(3);
-    const Scalar* vbase = V_.data();
+    auto load_w = [w](const Scalar* v, Eigen::Index i) -> Pk {
+      if constexpr (kWeighted)
+        return Mp(v + i) * Mp(w + i);
+      else
+        return Mp(v + i);
+    };
+    auto at_w = [w](const Scalar* v, Eigen::Index i) -> Scalar {
+      if constexpr (kWeighted)
+        return v[i] * w[i];
+      else
+        return v[i];
+    };
     for (Eigen::Index r = 0; r < kr; r += 2) {
-      const Scalar* v0 = vbase + r * ld;
       const bool two = r + 1 < kr;
-      const Scalar* v1 = two ? v0 + ld : v0;
-      auto col = [&](Eigen::Index q) -> const Scalar* { return q < kr ? vbase + q * ld : (q == kr ? v_.data() : v0); };
-      for (Eigen::Index q = r & ~Eigen::Index(3); q <= kr; q += 4) {
-        const Scalar* a0 = col(q);
-        const Scalar* a1 = col(q + 1);
-        const Scalar* a2 = col(q + 2);
-        const Scalar* a3 = col(q + 3);
+      const Scalar* v0 = row(r);
+      const Scalar* v1 = two ? row(r + 1) : v0;
+      for (Eigen::Index q = r; q < kr; q += 4) {
+        const Scalar* a0 = row(q);
+        const Scalar* a1 = q + 1 < kr ? row(q + 1) : v0;
+        const Scalar* a2 = q + 2 < kr ? row(q + 2) : v0;
+        const Scalar* a3 = q + 3 < kr ? row(q + 3) : v0;
         Pk s0 = Pk::Zero(), s1 = Pk::Zero(), s2 = Pk::Zero(), s3 = Pk::Zero();
         Pk t0 = Pk::Zero(), t1 = Pk::Zero(), t2 = Pk::Zero(), t3 = Pk::Zero();
         for (Eigen::Index i = 0; i < l4; i += 4) {
-          const Pk b0 = Mp(v0 + i), b1 = Mp(v1 + i);
+          const Pk b0 = load_w(v0, i), b1 = load_w(v1, i);
           const Pk c0 = Mp(a0 + i), c1 = Mp(a1 + i), c2 = Mp(a2 + i), c3 = Mp(a3 + i);
           s0 += c0 * b0;
           s1 += c1 * b0;
@@ -620,22 +626,54 @@ class WarmGuess {
         Scalar d0[4] = {s0.sum(), s1.sum(), s2.sum(), s3.sum()};
         Scalar d1[4] = {t0.sum(), t1.sum(), t2.sum(), t3.sum()};
         const Scalar* ac[4] = {a0, a1, a2, a3};
-        for (Eigen::Index i = l4; i < len; ++i)
+        for (Eigen::Index i = l4; i < len; ++i) {
+          const Scalar b0 = at_w(v0, i), b1 = at_w(v1, i);
           for (int c = 0; c < 4; ++c) {
-            d0[c] += ac[c][i] * v0[i];
-            d1[c] += ac[c][i] * v1[i];
+            d0[c] += ac[c][i] * b0;
+            d1[c] += ac[c][i] * b1;
           }
-        for (Eigen::Index c = 0; c < 4 && q + c <= kr; ++c) {
-          if (q + c < kr) {
-            S_(q + c, r) = d0[c];
-            if (two) S_(q + c, r + 1) = d1[c];
-          } else {
-            r_(r) = d0[c] - bw_(r);
-            if (two) r_(r + 1) = d1[c] - bw_(r + 1);
-          }
+        }
+        for (Eigen::Index c = 0; c < 4 && q + c < kr; ++c) {
+          S_(q + c, r) = d0[c];
+          if (two && q + c > r) S_(q + c, r + 1) = d1[c];
         }
       }
     }
+    for (Eigen::Index r = 0; r < kr; r += 4) {
+      Scalar d[4] = {Scalar(0), Scalar(0), Scalar(0), Scalar(0)};
+      if (h != nullptr) {
+        const Scalar* a0 = row(r);
+        const Scalar* a1 = r + 1 < kr ? row(r + 1) : a0;
+        const Scalar* a2 = r + 2 < kr ? row(r + 2) : a0;
+        const Scalar* a3 = r + 3 < kr ? row(r + 3) : a0;
+        Pk s0 = Pk::Zero(), s1 = Pk::Zero(), s2 = Pk::Zero(), s3 = Pk::Zero();
+        for (Eigen::Index i = 0; i < l4; i += 4) {
+          const Pk b = load_w(h, i);
+          s0 += Mp(a0 + i) * b;
+          s1 += Mp(a1 + i) * b;
+          s2 += Mp(a2 + i) * b;
+          s3 += Mp(a3 + i) * b;
+        }
+        d[0] = s0.sum();
+        d[1] = s1.sum();
+        d[2] = s2.sum();
+        d[3] = s3.sum();
+        const Scalar* ac[4] = {a0, a1, a2, a3};
+        for (Eigen::Index i = l4; i < len; ++i) {
+          const Scalar b = at_w(h, i);
+          for (int c = 0; c < 4; ++c) d[c] += ac[c][i] * b;
+        }
+      }
+      for (Eigen::Index c = 0; c < 4 && r + c < kr; ++c) r_(r + c) = sign * d[c] - bw_(r + c);
+    }
+  }
+
+  /// gram over the columns of V_ (the first len entries; v_ is the right-hand side's vector).
+  void gram_lower(Eigen::Index kr, Eigen::Index len) {
+    const Scalar* vbase = V_.data();
+    const Eigen::Index ld = V_.outerStride();
+    gram<false>(
+        kr, len, [vbase, ld](Eigen::Index q) { return vbase + q * ld; }, nullptr, v_.data(), Scalar(1));
   }
 
   /// Dense H over the gathered free variables: c = -(g_F + H_FB x_B), e = t_W - A_WB x_B,
@@ -690,6 +728,9 @@ class WarmGuess {
   /// S = C D C^T in place (unit lower C below the diagonal of S_, D on it), then y = S^{-1} r_ in
   /// r_. False when a pivot is <= guess_pivot of its diagonal entry (a dependent row of W).
   bool schur(Eigen::Index kr) {
+    using Pk = Eigen::Array<Scalar, 4, 1>;
+    using Mp = Eigen::Map<const Pk, Eigen::Unaligned>;
+    using Mo = Eigen::Map<Pk, Eigen::Unaligned>;
     Scalar* const S = S_.data();
     const Eigen::Index ld = S_.outerStride();
     Scalar* const y = r_.data();
@@ -697,7 +738,13 @@ class WarmGuess {
     Scalar* const si = sinv_.data();
     Scalar* const s0 = sd0_.data();
     const Scalar piv = Scalar(tn::guess_pivot);
-    for (Eigen::Index j = 0; j < kr; ++j) s0[j] = S[j * ld + j];
+    // the kPad rows after row kr of every column of S_ and entries of y are zero: the updates below
+    // run over whole packets of four from their first row (an update of zeros by zeros keeps them zero)
+    for (Eigen::Index j = 0; j < kr; ++j) {
+      s0[j] = S[j * ld + j];
+      Mo(S + j * ld + kr) = Pk::Zero();
+    }
+    Mo(y + kr) = Pk::Zero();
     // right-looking, two columns per step (column j of S_ is contiguous, C(i, j) = S[j ld + i] for
     // i >= j): each step updates the columns after it and the forward solve's y, so the next pivots
     // wait on a few products and one division each (kr is small: the rows of W). LDL^T rather than
@@ -713,7 +760,8 @@ class WarmGuess {
       const Scalar d1 = c1[j + 1] - c0[j + 1] * l10;
       if (!(d1 > piv * s0[j + 1])) return false;
       const Scalar i1 = Scalar(1) / d1;
-      for (Eigen::Index i = j + 2; i < kr; ++i) c1[i] -= c0[i] * l10;  // D_(j+1) C(i, j+1)
+      const Eigen::Index j2 = j + 2;
+      for (Eigen::Index i = j2; i < kr; i += 4) Mo(c1 + i) -= Mp(c0 + i) * l10;  // D_(j+1) C(i, j+1)
       sd[j] = d0;
       si[j] = i0;
       sd[j + 1] = d1;
@@ -721,17 +769,18 @@ class WarmGuess {
       const Scalar y0 = y[j];
       const Scalar y1 = y[j + 1] - l10 * y0;
       y[j + 1] = y1;
-      for (Eigen::Index k = j + 2; k < kr; ++k) {
+      for (Eigen::Index k = j2; k < kr; ++k) {
         const Scalar lk0 = c0[k] * i0, lk1 = c1[k] * i1;  // C(k, j), C(k, j + 1)
         Scalar* const ck = S + k * ld;
-        for (Eigen::Index i = k; i < kr; ++i) ck[i] -= c0[i] * lk0 + c1[i] * lk1;
-        y[k] -= lk0 * y0 + lk1 * y1;
+        for (Eigen::Index i = k; i < kr; i += 4) Mo(ck + i) -= Mp(c0 + i) * lk0 + Mp(c1 + i) * lk1;
+      }
+      for (Eigen::Index k = j2; k < kr; k += 4) {
+        const Pk l0 = Mp(c0 + k) * i0, l1 = Mp(c1 + k) * i1;
+        Mo(y + k) -= l0 * y0 + l1 * y1;
+        Mo(c0 + k) = l0;
+        Mo(c1 + k) = l1;
       }
       c0[j + 1] = l10;
-      for (Eigen::Index k = j + 2; k < kr; ++k) {
-        c0[k] *= i0;
-        c1[k] *= i1;
-      }
     }
     if (j < kr) {  // the last column (kr odd): nothing after it to update
       const Scalar d0 = S[j * ld + j];
@@ -755,7 +804,8 @@ class WarmGuess {
 
   Scalar tol_ = Scalar(1e-9);
   Eigen::Index n_ = 0, m_ = 0;
-  VecN x_, d_, v_, r_, z_, bw_, e1_, dx_, w_, dm_;
+  VecN x_, d_, v_, z_, bw_, e1_, dx_, w_, dm_;
+  VecP r_;   // right-hand side, then y (padded: schur)
   VecN fm_;  // diagonal path: 1 on F, 0 on B
   Eigen::Matrix<Scalar, M, 1> ax_, yrow_;
   // state of each variable, free variables, rows of W, Cholesky factor of H_FF,
@@ -768,7 +818,8 @@ class WarmGuess {
   bool k_is_l_ = false;  // the factor of H_FF is the solver's L (no variable fixed), not Kf_
   bool point_ = false;   // the last verify computed x_ (the minimizer over its W) before deciding
   Eigen::Index kr_ = 0;  // rows of the last W
-  MatNN V_, S_;
+  MatNN V_;
+  MatP S_;  // the Schur complement, then its factor (padded rows: schur)
 };
 
 }  // namespace predik::detail
