@@ -350,10 +350,10 @@ bool ActiveSetSolver<Scalar_, N_, M_>::valid_values(const Problem& p, bool check
   }
   // l <= u with l < inf and u > -inf, false for NaN: all in u - l >= 0 (NaN for a NaN side, for
   // l = u = inf and for l = u = -inf; -inf for l = inf or u = -inf otherwise), which vectorizes
-  bool ok = true;
-  for (Eigen::Index i = 0; i < n; ++i) ok &= p.ub(i) - p.lb(i) >= Scalar(0);
-  for (Eigen::Index j = 0; j < m; ++j) ok &= p.uA(j) - p.lA(j) >= Scalar(0);
-  return ok;
+  // (a minimum that propagates NaN, in packets)
+  if (n > 0 && !((p.ub - p.lb).template minCoeff<Eigen::PropagateNaN>() >= Scalar(0))) return false;
+  if (m > 0 && !((p.uA - p.lA).template minCoeff<Eigen::PropagateNaN>() >= Scalar(0))) return false;
+  return true;
 }
 
 static_assert(QpSolver<ActiveSetSolver<double, 13, 6>>);

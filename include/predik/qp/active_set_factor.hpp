@@ -54,9 +54,9 @@ struct HessianFactor {
     const Eigen::Index nh = H.rows();
     if (!valid || n != nh || declared != declared_diagonal) return false;
     if (declared_diagonal) {
-      for (Eigen::Index i = 0; i < nh; ++i)
-        if (!(Hc(i, i) == H(i, i))) return false;
-      return true;
+      bool eq = true;  // against the contiguous copy hd, without a branch per entry
+      for (Eigen::Index i = 0; i < nh; ++i) eq &= hd(i) == H(i, i);
+      return eq;
     }
     if constexpr (std::is_floating_point_v<Scalar>) {
       if (Hc.rows() == nh) return std::memcmp(Hc.data(), H.data(), sizeof(Scalar) * std::size_t(nh * nh)) == 0;

@@ -11,6 +11,7 @@
 #include <cstdint>
 #include <cstring>
 #include <limits>
+#include <type_traits>
 
 #include "predik/qp/active_set_factor.hpp"
 #include "predik/qp/active_set_tuning.hpp"
@@ -577,6 +578,76 @@ class WarmGuess {
     gram_lower(kr, n);
   }
 
+  /// d0[c] = sum_(i < l4) a[c][i] b0_i and d1[c] = sum_(i < l4) a[c][i] b1_i with b = v w (kWeighted) or
+  /// b = v (l4 a multiple of 4): gram's block of four vectors against two. Fused multiply-adds on
+  /// Eigen's packets where a packet is four doubles and the target has FMA; fixed-size arrays otherwise.
+  template <bool kWeighted>
+  static void tile(const Scalar* const a[4], const Scalar* v0, const Scalar* v1, const Scalar* w, Eigen::Index l4,
+                   Scalar d0[4], Scalar d1[4]) {
+#if defined(__FMA__)
+    if constexpr (std::is_same_v<Scalar, double> && int(Eigen::internal::packet_traits<double>::size) == 4) {
+      namespace ei = Eigen::internal;
+      using P = typename ei::packet_traits<double>::type;
+      P s0 = ei::pset1<P>(0.0), s1 = s0, s2 = s0, s3 = s0, t0 = s0, t1 = s0, t2 = s0, t3 = s0;
+      for (Eigen::Index i = 0; i < l4; i += 4) {
+        P b0 = ei::ploadu<P>(v0 + i), b1 = ei::ploadu<P>(v1 + i);
+        if constexpr (kWeighted) {
+          const P wv = ei::ploadu<P>(w + i);
+          b0 = ei::pmul(b0, wv);
+          b1 = ei::pmul(b1, wv);
+        }
+        const P c0 = ei::ploadu<P>(a[0] + i), c1 = ei::ploadu<P>(a[1] + i), c2 = ei::ploadu<P>(a[2] + i),
+                c3 = ei::ploadu<P>(a[3] + i);
+        s0 = ei::pmadd(c0, b0, s0);
+        s1 = ei::pmadd(c1, b0, s1);
+        s2 = ei::pmadd(c2, b0, s2);
+        s3 = ei::pmadd(c3, b0, s3);
+        t0 = ei::pmadd(c0, b1, t0);
+        t1 = ei::pmadd(c1, b1, t1);
+        t2 = ei::pmadd(c2, b1, t2);
+        t3 = ei::pmadd(c3, b1, t3);
+      }
+      d0[0] = ei::predux(s0);
+      d0[1] = ei::predux(s1);
+      d0[2] = ei::predux(s2);
+      d0[3] = ei::predux(s3);
+      d1[0] = ei::predux(t0);
+      d1[1] = ei::predux(t1);
+      d1[2] = ei::predux(t2);
+      d1[3] = ei::predux(t3);
+      return;
+    }
+#endif
+    using Pk = Eigen::Array<Scalar, 4, 1>;
+    using Mp = Eigen::Map<const Pk, Eigen::Unaligned>;
+    Pk s0 = Pk::Zero(), s1 = Pk::Zero(), s2 = Pk::Zero(), s3 = Pk::Zero();
+    Pk t0 = Pk::Zero(), t1 = Pk::Zero(), t2 = Pk::Zero(), t3 = Pk::Zero();
+    for (Eigen::Index i = 0; i < l4; i += 4) {
+      Pk b0 = Mp(v0 + i), b1 = Mp(v1 + i);
+      if constexpr (kWeighted) {
+        b0 *= Mp(w + i);
+        b1 *= Mp(w + i);
+      }
+      const Pk c0 = Mp(a[0] + i), c1 = Mp(a[1] + i), c2 = Mp(a[2] + i), c3 = Mp(a[3] + i);
+      s0 += c0 * b0;
+      s1 += c1 * b0;
+      s2 += c2 * b0;
+      s3 += c3 * b0;
+      t0 += c0 * b1;
+      t1 += c1 * b1;
+      t2 += c2 * b1;
+      t3 += c3 * b1;
+    }
+    d0[0] = s0.sum();
+    d0[1] = s1.sum();
+    d0[2] = s2.sum();
+    d0[3] = s3.sum();
+    d1[0] = t0.sum();
+    d1[1] = t1.sum();
+    d1[2] = t2.sum();
+    d1[3] = t3.sum();
+  }
+
   /// S_(q, r) = sum_i a_q[i] w_i a_r[i] for q >= r over the first len entries of the kr vectors
   /// a_q = row(q), and r_(r) = sign sum_i a_r[i] w_i h_i - bw_(r) (-bw_(r) when h is null), with
   /// w = 1 unless kWeighted (the weights scale the two vectors a_r as they are loaded). Blocks of
@@ -609,23 +680,9 @@ class WarmGuess {
         const Scalar* a1 = q + 1 < kr ? row(q + 1) : v0;
         const Scalar* a2 = q + 2 < kr ? row(q + 2) : v0;
         const Scalar* a3 = q + 3 < kr ? row(q + 3) : v0;
-        Pk s0 = Pk::Zero(), s1 = Pk::Zero(), s2 = Pk::Zero(), s3 = Pk::Zero();
-        Pk t0 = Pk::Zero(), t1 = Pk::Zero(), t2 = Pk::Zero(), t3 = Pk::Zero();
-        for (Eigen::Index i = 0; i < l4; i += 4) {
-          const Pk b0 = load_w(v0, i), b1 = load_w(v1, i);
-          const Pk c0 = Mp(a0 + i), c1 = Mp(a1 + i), c2 = Mp(a2 + i), c3 = Mp(a3 + i);
-          s0 += c0 * b0;
-          s1 += c1 * b0;
-          s2 += c2 * b0;
-          s3 += c3 * b0;
-          t0 += c0 * b1;
-          t1 += c1 * b1;
-          t2 += c2 * b1;
-          t3 += c3 * b1;
-        }
-        Scalar d0[4] = {s0.sum(), s1.sum(), s2.sum(), s3.sum()};
-        Scalar d1[4] = {t0.sum(), t1.sum(), t2.sum(), t3.sum()};
-        const Scalar* ac[4] = {a0, a1, a2, a3};
+        const Scalar* const ac[4] = {a0, a1, a2, a3};
+        Scalar d0[4], d1[4];
+        tile<kWeighted>(ac, v0, v1, w, l4, d0, d1);
         for (Eigen::Index i = l4; i < len; ++i) {
           const Scalar b0 = at_w(v0, i), b1 = at_w(v1, i);
           for (int c = 0; c < 4; ++c) {
