@@ -336,7 +336,6 @@ template <class Scalar_, int N_, int M_>
 bool ActiveSetSolver<Scalar_, N_, M_>::valid_values(const Problem& p, bool check_h) const {
   using std::abs;
   const Eigen::Index n = p.H.rows();
-  const Eigen::Index m = p.A.rows();
   if (!all_finite(p.g) || !all_finite_dense(p.A)) return false;
   if (check_h && p.hessian_diagonal) {
     if (!all_finite(p.H.diagonal())) return false;  // off-diagonal entries are not read
@@ -350,10 +349,17 @@ bool ActiveSetSolver<Scalar_, N_, M_>::valid_values(const Problem& p, bool check
   }
   // l <= u with l < inf and u > -inf, false for NaN: all in u - l >= 0 (NaN for a NaN side, for
   // l = u = inf and for l = u = -inf; -inf for l = inf or u = -inf otherwise), which vectorizes
-  // (a minimum that propagates NaN, in packets)
-  if (n > 0 && !((p.ub - p.lb).template minCoeff<Eigen::PropagateNaN>() >= Scalar(0))) return false;
-  if (m > 0 && !((p.uA - p.lA).template minCoeff<Eigen::PropagateNaN>() >= Scalar(0))) return false;
-  return true;
+  // (short vectors entry by entry; longer ones by a minimum that propagates NaN, in packets)
+  auto sides_ok = [](const auto& l, const auto& u) {
+    const Eigen::Index k = l.size();
+    if (k < 16) {
+      bool ok = true;
+      for (Eigen::Index i = 0; i < k; ++i) ok &= u(i) - l(i) >= Scalar(0);
+      return ok;
+    }
+    return (u - l).template minCoeff<Eigen::PropagateNaN>() >= Scalar(0);
+  };
+  return sides_ok(p.lb, p.ub) && sides_ok(p.lA, p.uA);
 }
 
 static_assert(QpSolver<ActiveSetSolver<double, 13, 6>>);
