@@ -22,6 +22,17 @@ namespace predik::detail {
 
 namespace tn = active_set_tuning;
 
+/// How a constraint with sides l <= . <= u enters the guessed working set from the
+/// previous result's side `as`: 2 an equality (l == u), 1 its lower side, -1 its
+/// upper side, 0 not (inactive, or the side is infinite).
+template <class Scalar>
+inline int working_side(ActiveSide as, Scalar l, Scalar u) {
+  if (l == u) return 2;
+  if (as == ActiveSide::lower && l > -std::numeric_limits<Scalar>::infinity()) return 1;
+  if (as == ActiveSide::upper && u < std::numeric_limits<Scalar>::infinity()) return -1;
+  return 0;
+}
+
 template <class Scalar, int N, int M>
 class WarmGuess {
  public:
@@ -90,7 +101,6 @@ class WarmGuess {
     using std::abs;
     using std::sqrt;
     const Eigen::Index n = n_, m = m_;
-    const Scalar inf = std::numeric_limits<Scalar>::infinity();
     // --- W: fixed variables (fix_: 0 free, 1 lower, -1 upper, 2 equality) and rows ---
     Eigen::Index f = 0, nb = 0;
     const bool dpath = kRowMajorA && hf.diag;  // verify_diagonal: its masks dm_ and fm_ here too
@@ -111,15 +121,8 @@ class WarmGuess {
     // rows of W: act_side_ holds 1 (lower), -1 (upper), 2 (equality) for wrow_
     Eigen::Index kr = 0;
     for (Eigen::Index j = 0; j < m; ++j) {
-      const ActiveSide as = res.active_rows(j);
       const Scalar l = p.lA(j), u = p.uA(j);
-      int st = 0;
-      if (l == u)
-        st = 2;
-      else if (as == ActiveSide::lower && l > -inf)
-        st = 1;
-      else if (as == ActiveSide::upper && u < inf)
-        st = -1;
+      const int st = working_side(res.active_rows(j), l, u);
       if (st == 0) continue;
       // more rows than free variables: dependent, left to the dual method (a zero
       // row is caught below by the pivot test of the Schur complement)
@@ -288,17 +291,9 @@ class WarmGuess {
   /// path (dpath), its masks dm_ and fm_.
   void classify_bounds(const Problem& p, const HessianFactor<Scalar, N>& hf, const Result& res, bool dpath,
                        Eigen::Index& f, Eigen::Index& nb) {
-    const Scalar inf = std::numeric_limits<Scalar>::infinity();
     for (Eigen::Index i = 0; i < n_; ++i) {
-      const ActiveSide as = res.active_bounds(i);
       const Scalar l = p.lb(i), u = p.ub(i);
-      int st = 0;
-      if (l == u)
-        st = 2;
-      else if (as == ActiveSide::lower && l > -inf)
-        st = 1;
-      else if (as == ActiveSide::upper && u < inf)
-        st = -1;
+      const int st = working_side(res.active_bounds(i), l, u);
       fix_(i) = st;
       if (st == 0) {
         free_(f++) = int(i);
