@@ -327,14 +327,9 @@ struct Jvrc1Arms {
 const Jvrc1Arms& jvrc1_arms() {
   static const Jvrc1Arms arms = [] {
     const KinematicTree<double> full = load_urdf_file(std::string(PREDIK_SOURCE_DIR) + "/data/robots/jvrc1.urdf");
-    Eigen::VectorXd mid = Eigen::VectorXd::Zero(full.nv());
-    for (Eigen::Index i = 0; i < full.nv(); ++i)
-      if (std::isfinite(full.position_lower()[i]) && std::isfinite(full.position_upper()[i]))
-        mid[i] = 0.5 * (full.position_lower()[i] + full.position_upper()[i]);
+    const Eigen::VectorXd mid = mid_range_posture(full);
     const auto keep = task_path_coordinates(full, {full.frame_index("R_WRIST_Y_S"), full.frame_index("L_WRIST_Y_S")});
-    Jvrc1Arms a{fix_joints(full, mid, keep), Eigen::VectorXd(Eigen::Index(keep.size()))};
-    for (std::size_t i = 0; i < keep.size(); ++i) a.q0[Eigen::Index(i)] = mid[keep[i]];
-    return a;
+    return Jvrc1Arms{fix_joints(full, mid, keep), kept_coordinates(mid, keep)};
   }();
   return arms;
 }

@@ -122,7 +122,6 @@ std::string only_prefix;
 
 /// Runs `steps` steps of the IK made by `make`, scores each window of `length` steps by the
 /// changes of the active count, and writes the best window (rerun from the start) to `path`.
-
 template <class Make>
 void dump(const std::string& path, const std::string& name, Make make, int steps, int length) {
   if (std::filesystem::path(path).filename().string().rfind(only_prefix, 0) != 0) return;
@@ -224,8 +223,7 @@ void robot(const std::string& dir, const std::string& file, const std::string& t
   const KinematicTree<double> model = form.task_paths ? fix_joints(full, q_full, keep) : full;
   using IK = PredictiveIK<KinematicTree<double>, Param, ActiveSetSolver<double>>;
   const Eigen::Index n = model.nv();
-  Eigen::VectorXd q0(n);
-  for (Eigen::Index i = 0; i < n; ++i) q0[i] = q_full[keep[std::size_t(i)]];
+  const Eigen::VectorXd q0 = kept_coordinates(q_full, keep);
   auto make = [&] {
     typename IK::Settings s;
     s.eliminate_slack = form.eliminate;

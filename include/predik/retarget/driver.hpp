@@ -222,11 +222,7 @@ PREDIK_INLINE RetargetResult retarget(const KinematicTree<double>& model, const 
     if (!std::isfinite(r.acceleration_limit[i])) r.acceleration_limit[i] = o.acceleration_limit;
 
   // Initial posture: middle of the limits (0 where a side is unlimited), clamped.
-  Eigen::VectorXd q0 = Eigen::VectorXd::Zero(n);
-  for (Eigen::Index i = 0; i < n; ++i) {
-    if (std::isfinite(r.lower[i]) && std::isfinite(r.upper[i])) q0[i] = 0.5 * (r.lower[i] + r.upper[i]);
-    q0[i] = std::clamp(q0[i], r.lower[i], r.upper[i]);
-  }
+  Eigen::VectorXd q0 = mid_range_posture(model);
   r.initial_posture = "middle of the joint position limits (0 where unlimited), then a " + std::to_string(o.pre_roll) +
                       " s pre-roll of the standard IK onto the first target";
 

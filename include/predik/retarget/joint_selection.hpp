@@ -6,6 +6,7 @@
 /// order, so frame indices are unchanged; the reduced coordinates are the kept
 /// ones in their original order).
 
+#include <algorithm>
 #include <cmath>
 #include <cstddef>
 #include <stdexcept>
@@ -62,6 +63,27 @@ inline std::vector<Eigen::Index> named_coordinates(const KinematicTree<double>& 
   std::vector<Eigen::Index> out;
   for (std::size_t c = 0; c < used.size(); ++c)
     if (used[c]) out.push_back(static_cast<Eigen::Index>(c));
+  return out;
+}
+
+/// The middle of each joint's position range (0 for a coordinate with an
+/// unlimited side), clamped to the range: the retargeting driver's initial posture.
+inline Eigen::VectorXd mid_range_posture(const KinematicTree<double>& model) {
+  const Eigen::VectorXd& lower = model.position_lower();
+  const Eigen::VectorXd& upper = model.position_upper();
+  Eigen::VectorXd q = Eigen::VectorXd::Zero(model.nv());
+  for (Eigen::Index i = 0; i < q.size(); ++i) {
+    if (std::isfinite(lower[i]) && std::isfinite(upper[i])) q[i] = 0.5 * (lower[i] + upper[i]);
+    q[i] = std::clamp(q[i], lower[i], upper[i]);
+  }
+  return q;
+}
+
+/// The entries `keep` of q, in that order: a posture of the model of
+/// fix_joints(model, q, keep).
+inline Eigen::VectorXd kept_coordinates(const Eigen::VectorXd& q, const std::vector<Eigen::Index>& keep) {
+  Eigen::VectorXd out(static_cast<Eigen::Index>(keep.size()));
+  for (std::size_t i = 0; i < keep.size(); ++i) out[static_cast<Eigen::Index>(i)] = q[keep[i]];
   return out;
 }
 
