@@ -170,7 +170,7 @@ class WarmGuess {
     bool off = false;
     for (Eigen::Index i = 0; i < n; ++i) {
       const Scalar xi = x_(i), l = p.lb(i), u = p.ub(i);
-      off |= (xi - l < -feas_tol(l)) | (u - xi < -feas_tol(u));
+      off |= bool(int(xi - l < -feas_tol(l)) | int(u - xi < -feas_tol(u)));
     }
     if (off) return false;
     if (m > 0) {
@@ -654,13 +654,13 @@ class WarmGuess {
     using Pk = Eigen::Array<Scalar, 4, 1>;
     using Mp = Eigen::Map<const Pk, Eigen::Unaligned>;
     const Eigen::Index l4 = len & ~Eigen::Index(3);
-    auto load_w = [w](const Scalar* v, Eigen::Index i) -> Pk {
+    auto load_w = [=](const Scalar* v, Eigen::Index i) -> Pk {
       if constexpr (kWeighted)
         return Mp(v + i) * Mp(w + i);
       else
         return Mp(v + i);
     };
-    auto at_w = [w](const Scalar* v, Eigen::Index i) -> Scalar {
+    auto at_w = [=](const Scalar* v, Eigen::Index i) -> Scalar {
       if constexpr (kWeighted)
         return v[i] * w[i];
       else
