@@ -22,16 +22,7 @@ targets=("$@")
 [ ${#targets[@]} -gt 0 ] || targets=(urdf qp_json target_csv bvh)
 build=${FUZZ_BUILD:-build-fuzz}
 
-bash scripts/deps.sh
-need=()
-command -v clang++ >/dev/null 2>&1 || need+=(clang)
-dpkg -s libclang-rt-14-dev >/dev/null 2>&1 || need+=(libclang-rt-14-dev)
-if ((${#need[@]})); then
-  echo "fuzz: installing ${need[*]}" >&2
-  sudo_cmd=""; [ "$(id -u)" -ne 0 ] && sudo_cmd="sudo"
-  $sudo_cmd apt-get update -qq
-  DEBIAN_FRONTEND=noninteractive $sudo_cmd apt-get install -y -qq --no-install-recommends "${need[@]}" >&2
-fi
+bash scripts/deps.sh clang libclang-rt-14-dev
 
 mkdir -p "$build"
 flags=(-std=c++20 -O1 -g -fno-omit-frame-pointer

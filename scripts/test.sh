@@ -6,7 +6,11 @@
 set -uo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 cd "$root"
-bash scripts/deps.sh || exit 1
+if [ "${PREDIK_SKIP_SANITIZERS:-0}" != 1 ]; then
+  bash scripts/deps.sh clang libclang-rt-14-dev || exit 1  # the sanitizer pass is built with clang
+else
+  bash scripts/deps.sh || exit 1
+fi
 jobs=$(nproc)
 passed=0; failed=0
 run_suite() {  # name, build dir, meson setup args...
@@ -34,10 +38,13 @@ run_suite release build-test -Doptimization=2 -Ddebug=false -Db_ndebug=false -Dw
 # compile time of every file, and AddressSanitizer already stops on a null or
 # wild access; the other checks (overflow, float-to-int, shifts, bounds, ...) stay.
 # -O0: a third of -O1's compile time on the Eigen-heavy files; the tests run
-# slower there, hence the longer timeouts.
+# slower there, hence the longer timeouts. clang: at -O0 under the sanitizers it
+# compiles these files in less than half of g++'s time, and the code is checked by a
+# second compiler (the tests spell out the task types where clang 14 cannot deduce
+# them; the examples, which use the short form, are left out of this pass).
 if [ "${PREDIK_SKIP_SANITIZERS:-0}" != 1 ]; then
-  ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 TIMEOUT_MULTIPLIER=10 \
-    run_suite sanitizers build-asan -Doptimization=0 -Ddebug=false -Db_ndebug=false -Dwerror=true \
+  CXX=clang++ ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 TIMEOUT_MULTIPLIER=10 \
+    run_suite sanitizers build-clang-asan -Doptimization=0 -Ddebug=false -Db_ndebug=false -Dwerror=true \
       -Db_sanitize=address,undefined -Dcpp_link_args=-fsanitize=float-cast-overflow \
       "-Dcpp_args=-fsanitize=float-cast-overflow -fno-sanitize=null,alignment" \
       -Db_lundef=false -Dcli=true -Dexamples=false

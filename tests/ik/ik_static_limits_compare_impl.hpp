@@ -32,9 +32,9 @@ Worst compare(const Param& param, int steps, bool jerk) {
       chain, param, {Task<double>("tool", TaskKind::pose, c, 10.0, 1000.0)}, dyn_settings);
   auto set = [&] {
     if constexpr (Eliminated)
-      return eliminate_slack(tasks(PoseTask{.frame = "tool", .reference = c}));
+      return eliminate_slack(tasks(PoseTask<Circle>{.frame = "tool", .reference = c}));
     else
-      return tasks(PoseTask{.frame = "tool", .reference = c});
+      return tasks(PoseTask<Circle>{.frame = "tool", .reference = c});
   }();
   PredictiveIK all(chain, param, set, s);
   PredictiveIK lim(chain, param, limit_kinds<Kinds>(set), s);

@@ -34,9 +34,9 @@ double static_vs_dynamic(const Param& param, int steps, int& engaged) {
   Dynamic dyn(chain, param, {Task<double>("tool", TaskKind::pose, c, 10.0, 1000.0)}, dyn_settings);
   auto set = [&] {
     if constexpr (Eliminated)
-      return eliminate_slack(tasks(PoseTask{.frame = "tool", .reference = c}));
+      return eliminate_slack(tasks(PoseTask<Circle>{.frame = "tool", .reference = c}));
     else
-      return tasks(PoseTask{.frame = "tool", .reference = c});
+      return tasks(PoseTask<Circle>{.frame = "tool", .reference = c});
   }();
   PredictiveIK stat(chain, param, set, settings_for<Param>());
   using Static = decltype(stat);

@@ -13,11 +13,23 @@
 using namespace predik;
 using namespace predik_test;
 
+// The short form of the README, `PoseTask{.frame = ..., .reference = f}`, deduces the reference's type from a
+// designated initializer (C++20's aggregate deduction: g++ 11, clang 17). The tests spell the type out, so
+// that they also compile with clang 14 (the sanitizer pass); where the compiler deduces, the short form must
+// give the same task types.
+#if __cpp_deduction_guides >= 201907L
+static_assert(std::is_same_v<decltype(PoseTask{.frame = "tool", .reference = std::declval<Circle>()}), PoseTask<Circle>>);
+static_assert(std::is_same_v<decltype(PositionTask{.frame = "tool", .reference = std::declval<Circle>(), .weight = 1}),
+                             PositionTask<Circle, axes::xyz>>);
+static_assert(std::is_same_v<decltype(OrientationTask{.frame = "tool", .reference = std::declval<Circle>()}),
+                             OrientationTask<Circle>>);
+#endif
+
 TEST_CASE("static path: no allocation at all, from construction on") {
   const Chain6 chain = make_chain6();
   const Circle c = circle(chain);
   const auto s = settings_for<NewmarkBeta<>>();
-  const PoseSet set = tasks(PoseTask{.frame = "tool", .reference = c});
+  const PoseSet set = tasks(PoseTask<Circle>{.frame = "tool", .reference = c});
   const EliminatedPoseSet eliminated = eliminate_slack(set);
   auto run = [&](const auto& param, const auto& task_set) {
     int optimal = 0;

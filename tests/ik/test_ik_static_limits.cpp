@@ -42,7 +42,7 @@ TEST_CASE("static path with limit kinds: the same steps as the run-time path and
 }
 
 TEST_CASE("static path with limit kinds: eliminate_slack and limit_kinds combine in either order") {
-  using Set = decltype(tasks(PoseTask{.frame = "tool", .reference = std::declval<Circle>()}));
+  using Set = decltype(tasks(PoseTask<Circle>{.frame = "tool", .reference = std::declval<Circle>()}));
   using A = decltype(eliminate_slack(limit_kinds<limit::velocity>(std::declval<Set>())));
   using B = decltype(limit_kinds<limit::velocity>(eliminate_slack(std::declval<Set>())));
   static_assert(std::is_same_v<A, B>);
@@ -53,7 +53,7 @@ TEST_CASE("static path with limit kinds: eliminate_slack and limit_kinds combine
 TEST_CASE("static path with limit kinds: no allocation at all, from construction on") {
   const Chain6 chain = make_chain6();
   const Circle c = circle(chain);
-  auto set = tasks(PoseTask{.frame = "tool", .reference = c});
+  auto set = tasks(PoseTask<Circle>{.frame = "tool", .reference = c});
   const Eigen::Matrix<double, 6, 1> q0 = Eigen::Matrix<double, 6, 1>::Constant(0.2);
   auto run = [&](auto param, auto make) {
     const auto s = settings_for<decltype(param)>();

@@ -12,7 +12,7 @@ using namespace predik_test;
 TEST_CASE("static path with limit kinds: a finite limit of an excluded kind is refused by name") {
   const Chain6 chain = make_chain6();
   const Circle c = circle(chain);
-  auto set = tasks(PoseTask{.frame = "tool", .reference = c});
+  auto set = tasks(PoseTask<Circle>{.frame = "tool", .reference = c});
   const CubicBSpline<5, 8> bs(0.005, 0.02);
   // settings_for limits velocities and accelerations
   CHECK(invalid_argument_message([&] {

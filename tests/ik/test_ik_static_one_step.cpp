@@ -34,19 +34,19 @@ TEST_CASE("static path: errors name the task and the setting") {
   const Circle c = circle(chain);
   const NewmarkBeta<> nb(0.005, 0.5, 0.9);
   CHECK(invalid_argument_message([&] {
-          PredictiveIK(chain, nb, tasks(PoseTask{.frame = "nope", .reference = c}));
+          PredictiveIK(chain, nb, tasks(PoseTask<Circle>{.frame = "nope", .reference = c}));
         }).find("nope") != std::string::npos);
   CHECK(invalid_argument_message([&] {
-          PredictiveIK(chain, nb, tasks(PoseTask{.frame = "tool", .reference = c, .gain = -1}));
+          PredictiveIK(chain, nb, tasks(PoseTask<Circle>{.frame = "tool", .reference = c, .gain = -1}));
         }).find("task 0 (frame 'tool'): gain") != std::string::npos);
   CHECK(invalid_argument_message([&] {
-          PredictiveIK(chain, nb, tasks(PoseTask{.frame = "tool", .reference = c}), {.velocity_weight = -1.0});
+          PredictiveIK(chain, nb, tasks(PoseTask<Circle>{.frame = "tool", .reference = c}), {.velocity_weight = -1.0});
         }).find("velocity_weight") != std::string::npos);
   CHECK(invalid_argument_message([&] {
-          PredictiveIK(chain, nb, tasks(PoseTask{.frame = "tool", .reference = c}), {.eliminate_slack = true});
+          PredictiveIK(chain, nb, tasks(PoseTask<Circle>{.frame = "tool", .reference = c}), {.eliminate_slack = true});
         }).find("eliminate_slack(tasks(...))") != std::string::npos);
   CHECK(invalid_argument_message([&] {
-          PredictiveIK(chain, nb, tasks(PoseTask{.frame = "tool", .reference = c}),
+          PredictiveIK(chain, nb, tasks(PoseTask<Circle>{.frame = "tool", .reference = c}),
                        {.jerk_limit = Eigen::VectorXd::Ones(4)});
         }).find("jerk_limit has 4 entries") != std::string::npos);
 }

@@ -99,7 +99,8 @@ TEST_CASE("retarget: the task-path QP equals the full QP, and the outputs list e
   const KinematicTree<double> robot = load_urdf_file(jvrc1_path);
   const ResampledMotion targets = jvrc1_valve(1.0);
   for (RetargetMethod method : {RetargetMethod::standard, RetargetMethod::newmark, RetargetMethod::bspline}) {
-    CAPTURE(to_string(method));
+    const std::string method_name(to_string(method));  // a std::string: CAPTURE prints a char* as a pointer
+    CAPTURE(method_name);
     RetargetOptions o;
     o.method = method;
     o.pre_roll = 0.3;
@@ -116,11 +117,19 @@ TEST_CASE("retarget: the task-path QP equals the full QP, and the outputs list e
     CHECK(reduced.joint_names == robot.joint_names());
     REQUIRE(reduced.q.cols() == robot.nv());
     REQUIRE(reduced.q.rows() == full.q.rows());
-    CHECK((reduced.q - full.q).cwiseAbs().maxCoeff() < 1e-6);
-    CHECK((reduced.dq - full.dq).cwiseAbs().maxCoeff() < 1e-6);
+    const double tol_q = 1e-6;
+    CHECK((reduced.q - full.q).cwiseAbs().maxCoeff() < tol_q);
     // accelerations to 1e-6 of their peak: the QP's feasibility tolerance (1e-9 (1 + |bound|)) on a joint at
-    // its velocity limit, divided by dt, differs between the two problem sizes
-    CHECK((reduced.ddq - full.ddq).cwiseAbs().maxCoeff() < 1e-6 * (1 + full.ddq.cwiseAbs().maxCoeff()));
+    // its velocity limit, divided by dt, differs between the two problem sizes. With Newmark, a joint that
+    // stops on its position limit takes up the difference of q (within tol_q) in one step, through
+    // q+ = ... + beta dt^2 ddq+ and dq+ = ... + gamma dt ddq+: ddq and dq then differ by up to
+    // tol_q / (beta dt^2) and gamma tol_q / (beta dt) (L_SHOULDER_R on this clip, built with clang 14: q
+    // 1.4e-7 apart one step before its limit, then dq 5e-5 and ddq 1.1e-2 apart)
+    const bool nm = method == RetargetMethod::newmark;
+    const double tol_dq = nm ? o.gamma * tol_q / (o.beta * o.dt) : 1e-6;
+    const double tol_ddq = nm ? tol_q / (o.beta * o.dt * o.dt) : 1e-6 * (1 + full.ddq.cwiseAbs().maxCoeff());
+    CHECK((reduced.dq - full.dq).cwiseAbs().maxCoeff() < tol_dq);
+    CHECK((reduced.ddq - full.ddq).cwiseAbs().maxCoeff() < tol_ddq);
     CHECK((reduced.position_error - full.position_error).cwiseAbs().maxCoeff() < 1e-6);
     CHECK(full.dq.cwiseAbs().maxCoeff() > 0.1);  // the arms moved
     // the joints off the paths held their posture (and the full QP left them there too)

@@ -324,7 +324,10 @@ TEST_CASE("valve demo: seeded, reproducible, on the rim, and at rest at both end
 }
 
 TEST_CASE("valve demo: the noise has the requested standard deviation") {
-  for (const auto& [sigma_p, sigma_deg, seed] : {std::tuple{0.003, 1.5, 1ULL}, std::tuple{0.01, 4.0, 99ULL}}) {
+  for (const auto& noise : {std::tuple{0.003, 1.5, 1ULL}, std::tuple{0.01, 4.0, 99ULL}}) {
+    // plain variables, not structured bindings: doctest's CAPTURE takes them into a lambda
+    const double sigma_p = std::get<0>(noise), sigma_deg = std::get<1>(noise);
+    const unsigned long long seed = std::get<2>(noise);
     CAPTURE(sigma_p);
     CAPTURE(sigma_deg);
     ValveDemoOptions noisy;

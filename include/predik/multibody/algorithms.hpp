@@ -23,7 +23,7 @@ void dispatch_order(int order, F&& f, std::integer_sequence<int, K...>) {
   if (order < 0 || order > kMaxDerivativeOrder)
     throw std::invalid_argument("derivative order " + std::to_string(order) + " out of range [0, " +
                                 std::to_string(kMaxDerivativeOrder) + "]");
-  ((order == K ? (f(std::integral_constant<int, K>{}), true) : false) || ...);
+  (void)((order == K ? (f(std::integral_constant<int, K>{}), true) : false) || ...);
 }
 }  // namespace detail
 

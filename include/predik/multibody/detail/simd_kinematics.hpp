@@ -83,7 +83,11 @@ PREDIK_ALWAYS_INLINE void store3(double* o, v4 v) {
 /// o[0..3] = v: one store that also writes o[3] (with v[3], which is 0),
 /// for a destination whose next element is written afterwards anyway.
 PREDIK_ALWAYS_INLINE void store4(double* o, v4 v) { std::memcpy(o, &v, sizeof v); }
+#if defined(__clang__)
+PREDIK_ALWAYS_INLINE v4 yzx(v4 a) { return __builtin_shufflevector(a, a, 1, 2, 0, 3); }
+#else
 PREDIK_ALWAYS_INLINE v4 yzx(v4 a) { return __builtin_shuffle(a, v4i{1, 2, 0, 3}); }
+#endif
 /// a x b = (a * b.yzx - a.yzx * b).yzx (the fourth lane stays 0 for finite input)
 PREDIK_ALWAYS_INLINE v4 cross(v4 a, v4 b) { return yzx(a * yzx(b) - yzx(a) * b); }
 
