@@ -165,7 +165,8 @@ TEST_CASE("jerk: the static path equals the run-time path with a jerk weight and
   const CubicBSpline<5, 8> bs(0.005, 0.02);
   PredictiveIK<Chain6, CubicBSpline<5, 8>, ActiveSetSolver<double>> dyn(
       chain, bs, {Task<double>("tool", TaskKind::pose, fast_circle(start))}, s);
-  PredictiveIK stat(chain, bs, tasks(PoseTask<ReferenceFunction<double>>{.frame = "tool", .reference = fast_circle(start)}), s);
+  PredictiveIK stat(chain, bs,
+                    tasks(PoseTask<ReferenceFunction<double>>{.frame = "tool", .reference = fast_circle(start)}), s);
   dyn.reset(0.0, Vec::Constant(6, 0.2));
   stat.reset(0.0, Vec::Constant(6, 0.2));
   double worst = 0;

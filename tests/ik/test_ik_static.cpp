@@ -18,7 +18,8 @@ using namespace predik_test;
 // that they also compile with clang 14 (the sanitizer pass); where the compiler deduces, the short form must
 // give the same task types.
 #if __cpp_deduction_guides >= 201907L
-static_assert(std::is_same_v<decltype(PoseTask{.frame = "tool", .reference = std::declval<Circle>()}), PoseTask<Circle>>);
+static_assert(
+    std::is_same_v<decltype(PoseTask{.frame = "tool", .reference = std::declval<Circle>()}), PoseTask<Circle>>);
 static_assert(std::is_same_v<decltype(PositionTask{.frame = "tool", .reference = std::declval<Circle>(), .weight = 1}),
                              PositionTask<Circle, axes::xyz>>);
 static_assert(std::is_same_v<decltype(OrientationTask{.frame = "tool", .reference = std::declval<Circle>()}),
