@@ -34,16 +34,18 @@ run_suite() {  # name, build dir, meson setup args...
 # the release pass also builds the Python package for Debian's interpreter and runs its pytest suite (one test)
 run_suite release build-test -Doptimization=2 -Ddebug=false -Db_ndebug=false -Dwerror=true \
   -Dpython=enabled -Dpython_interpreter=/usr/bin/python3
-# UBSan's null and alignment checks are left out: on Eigen's code they double the
-# compile time of every file, and AddressSanitizer already stops on a null or
-# wild access; the other checks (overflow, float-to-int, shifts, bounds, ...) stay.
-# -O0: a third of -O1's compile time on the Eigen-heavy files; the tests run
-# slower there, hence the longer timeouts. clang: at -O0 under the sanitizers it
-# compiles these files in less than half of g++'s time, and the code is checked by a
-# second compiler (the tests spell out the task types where clang 14 cannot deduce
-# them; the examples, which use the short form, are left out of this pass).
+# The sanitizer pass is built with clang (SANITIZER_CXX=g++ for g++): at -O0 under
+# ASan + UBSan it compiles the Eigen-heavy files in less than half of g++'s time,
+# and the code is checked by a second compiler (the tests spell out the task types
+# where clang 14 cannot deduce them; the examples, which use the short form, are
+# left out of this pass). -O0: half of clang's -O1 compile time on these files;
+# the tests run slower there, hence the longer timeouts (the QP solvers of libpredik
+# are compiled at -O1, src/lib/meson.build). UBSan's null and alignment checks are
+# left out: AddressSanitizer already stops on a null or wild access (with g++ they
+# doubled the compile time of every file on Eigen's code); the other checks
+# (overflow, float-to-int, shifts, bounds, ...) stay.
 if [ "${PREDIK_SKIP_SANITIZERS:-0}" != 1 ]; then
-  CXX=clang++ ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 TIMEOUT_MULTIPLIER=10 \
+  CXX=${SANITIZER_CXX:-clang++} ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 TIMEOUT_MULTIPLIER=10 \
     run_suite sanitizers build-clang-asan -Doptimization=0 -Ddebug=false -Db_ndebug=false -Dwerror=true \
       -Db_sanitize=address,undefined -Dcpp_link_args=-fsanitize=float-cast-overflow \
       "-Dcpp_args=-fsanitize=float-cast-overflow -fno-sanitize=null,alignment" \

@@ -4,7 +4,8 @@
 ///
 /// predik is header-only: include a header and everything it needs is
 /// instantiated in your translation unit. The common `double` types (URDF
-/// loading, `KinematicTree<double>` and its algorithms, `ActiveSetSolver<double>`,
+/// loading, `KinematicTree<double>` and its algorithms, `ActiveSetSolver<double>` (and
+/// `<double, 13, 6>`, the static path's QP of a 7-joint arm with a 6-D task),
 /// `NloptSlsqpSolver<double>`, `PredictiveIK` on a `KinematicTree<double>` with
 /// each parameterization and the active-set solver) are also compiled once in
 /// the library `libpredik` (`src/lib/`). A program that links it defines

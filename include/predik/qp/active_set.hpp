@@ -368,8 +368,10 @@ static_assert(QpSolver<ActiveSetSolver<double>>);
 }  // namespace predik
 
 #include "predik/config.hpp"
-#if PREDIK_EXTERN_TEMPLATES  // compiled once in libpredik (src/lib/active_set.cpp)
+#if PREDIK_EXTERN_TEMPLATES  // compiled once in libpredik (src/lib/active_set.cpp, active_set_13_6.cpp)
 namespace predik {
 extern template class ActiveSetSolver<double>;
+/// the static path's QP for a 7-joint arm with one 6-D task in a single-step method (7 joints + 6 slacks)
+extern template class ActiveSetSolver<double, 13, 6>;
 }  // namespace predik
 #endif
