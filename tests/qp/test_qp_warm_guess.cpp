@@ -6,9 +6,11 @@
 // must be rejected when the guess is wrong in a way that changes the solution.
 #include <doctest/doctest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <random>
+#include <vector>
 
 #include <Eigen/QR>
 
@@ -384,4 +386,78 @@ TEST_CASE("guess and verify is not used with a PSD H (proximal path) and never o
     CHECK(predik::test::kkt_residuals(p, rw).max() <= 1e-9);
     CHECK(std::abs(rw.objective - rc.objective) <= 1e-9 * (1 + std::abs(rc.objective)));
   }
+}
+
+TEST_CASE("rows with one or two nonzeros and rows with no finite side, dense H: as the QP without those rows") {
+  // the B-spline IK's shape: a dense H, limit rows with one or two nonzeros (the sparse columns of
+  // H^{-1} a_j), and rows with both sides infinite (skipped by the scans); each problem is solved cold,
+  // then warm along a drifting sequence, and compared with the same problem without the infinite rows
+  std::mt19937_64 rng(4711);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  ActiveSetSolver<double> cold, warm, ref;
+  warm.settings().warm_start = true;
+  int verified = 0, sparse_active = 0, solves = 0;
+  for (int t = 0; t < 40; ++t) {
+    const int n = 8 + t % 13, k = n / 2, dense = 2, m = 2 * n + dense + 3;
+    Eigen::MatrixXd R = Eigen::MatrixXd::NullaryExpr(n, n, [&] { return u(rng); });
+    QpProblem<double> p;
+    p.resize(n, m);
+    p.H = R.transpose() * R + 0.5 * Eigen::MatrixXd::Identity(n, n);
+    p.A.setZero();
+    std::vector<int> dead;
+    for (int j = 0; j < m; ++j) {
+      if (j < 2 * n) {  // one nonzero (first n rows) or two (next n rows), at i and i + k
+        const int i = j % n;
+        p.A(j, i) = 0.5 + std::abs(u(rng));
+        if (j >= n) p.A(j, (i + k) % n) = u(rng);
+      } else {
+        for (int i = 0; i < n; ++i) p.A(j, i) = u(rng);
+      }
+      p.lA(j) = -0.3 - 0.2 * std::abs(u(rng));
+      p.uA(j) = 0.3 + 0.2 * std::abs(u(rng));
+      if (j % 5 == 3) {  // no finite side: never binds
+        p.lA(j) = -kInf;
+        p.uA(j) = kInf;
+        dead.push_back(j);
+      }
+    }
+    QpProblem<double> q;  // the same without the rows of no finite side
+    q.resize(n, m - int(dead.size()));
+    q.H = p.H;
+    q.lb = p.lb;
+    q.ub = p.ub;
+    for (int j = 0, r = 0; j < m; ++j)
+      if (std::find(dead.begin(), dead.end(), j) == dead.end()) {
+        q.A.row(r) = p.A.row(j);
+        q.lA(r) = p.lA(j);
+        q.uA(r) = p.uA(j);
+        ++r;
+      }
+    QpResult<double> rw;
+    const Eigen::VectorXd g0 = Eigen::VectorXd::NullaryExpr(n, [&] { return 3.0 * u(rng); });
+    const Eigen::VectorXd dg = Eigen::VectorXd::NullaryExpr(n, [&] { return 0.2 * u(rng); });
+    for (int s = 0; s < 6; ++s) {
+      p.g = q.g = g0 + s * dg;
+      CAPTURE(t);
+      CAPTURE(s);
+      QpResult<double> rc, rq;
+      REQUIRE(cold.solve(p, rc) == QpStatus::optimal);
+      REQUIRE(ref.solve(q, rq) == QpStatus::optimal);
+      if (s == 0) rw = rc;
+      REQUIRE(warm.solve(p, rw) == QpStatus::optimal);
+      ++solves;
+      if (warm.info().guess_verified) ++verified;
+      for (const QpResult<double>* r : {&rc, &rw}) {
+        CHECK(predik::test::kkt_residuals(p, *r).max() <= 1e-9);
+        CHECK((r->x - rq.x).norm() <= 1e-7 * (1 + rq.x.norm()));
+        CHECK(std::abs(r->objective - rq.objective) <= 1e-9 * (1 + std::abs(rq.objective)));
+        for (int j : dead) CHECK(r->active_rows(j) == ActiveSide::inactive);
+        for (int j = 0; j < 2 * n; ++j) sparse_active += r->active_rows(j) != ActiveSide::inactive;
+      }
+    }
+  }
+  MESSAGE("sparse rows: " << sparse_active << " active sides; warm guess verified " << verified << " of " << solves);
+  CHECK(sparse_active > 100);  // the sparse rows bind (their columns H^{-1} a_j are used)
+  CHECK(verified > 0);
+  CHECK(verified < solves);  // and the dual method runs on the warm path too
 }

@@ -20,7 +20,9 @@
 /// with diagonal weights. With `eliminate_slack`, s = J_hat qdot - b is substituted
 /// into the cost (same minimizer, no equality rows). For one instant and one block
 /// (Euler, ExplicitNextStep, NewmarkBeta) the limits are box bounds on alpha;
-/// otherwise they are rows of A.
+/// otherwise they are rows of A, except the limits of an instant and kind that only one
+/// block of alpha moves (one nonzero coefficient of the map): those are bounds on that
+/// block (the tightest of them), and their rows are kept empty with infinite sides.
 ///
 /// `step()` builds the QP from the current state, solves it warm-started from
 /// the previous working set and, only when the solver reports `optimal` with a
@@ -275,6 +277,9 @@ class PredictiveIK {
   Scalar fixed_limit_tolerance_{1e-9};
   Eigen::Index n_ = 0, m_ = 0, na_ = 0, ns_ = 0, task_rows_ = 0, limit_rows_ = 0;
   std::array<bool, kNumDerivatives> limited_{}, weighted_{};
+  /// bound_block_[j][kind]: the only block of alpha that the map moves at instant j for that kind
+  /// (its limits are bounds on that block), or -1 (limit rows of A).
+  std::array<std::array<int, kNumDerivatives>, std::size_t(P)> bound_block_{};
   std::array<VectorV, kNumDerivatives> weight_, lo_, hi_;
   VectorV posture_;
   State state_;
@@ -454,7 +459,21 @@ void PredictiveIK<Model, Param, SolverArg, Tasks>::build_constant_parts() {
   if (!kBox)
     for (int j = 0; j < P; ++j)
       for (int kind = 0; kind < kNumDerivatives; ++kind) {
+        int& only = bound_block_[std::size_t(j)][std::size_t(kind)];
+        int nonzero = 0;
+        for (int i = 0; i < B; ++i)
+          if (map(kind).C(j, i) != Scalar(0)) {
+            only = i;
+            ++nonzero;
+          }
+        if (nonzero != 1) only = -1;
         if (!limited_[kind]) continue;
+        if (only >= 0) {  // bounds on block `only` (assemble); the rows stay empty
+          problem_.lA.template segment<NV>(row, n_).setConstant(-std::numeric_limits<Scalar>::infinity());
+          problem_.uA.template segment<NV>(row, n_).setConstant(std::numeric_limits<Scalar>::infinity());
+          row += n_;
+          continue;
+        }
         for (Eigen::Index k = 0; k < n_; ++k, ++row)
           for (int i = 0; i < B; ++i) problem_.A(row, i * n_ + k) = map(kind).C(j, i);
       }
@@ -558,13 +577,34 @@ bool PredictiveIK<Model, Param, SolverArg, Tasks>::assemble(QpStatus& failure) {
       }
   } else {
     Eigen::Index row = task_rows_;
+    bool bounded = false;
     for (int j = 0; j < P; ++j)
       for (int kind = 0; kind < kNumDerivatives; ++kind) {
         if (!limited_[kind]) continue;
-        problem_.lA.template segment<NV>(row, n_) = lo_[kind] - offsets_[kind].col(j);
-        problem_.uA.template segment<NV>(row, n_) = hi_[kind] - offsets_[kind].col(j);
+        const int only = bound_block_[std::size_t(j)][std::size_t(kind)];
+        if (only >= 0) {  // lo <= c alpha_only + d <= hi, one coordinate at a time
+          bounded = true;
+          const Scalar c = map(kind).C(j, only);
+          for (Eigen::Index k = 0; k < n_; ++k) {
+            const Scalar d = offsets_[kind](k, j);
+            Scalar l = (lo_[kind][k] - d) / c, u = (hi_[kind][k] - d) / c;
+            if (c < Scalar(0)) std::swap(l, u);
+            const Eigen::Index v = only * n_ + k;
+            if (l > problem_.lb[v]) problem_.lb[v] = l;
+            if (u < problem_.ub[v]) problem_.ub[v] = u;
+          }
+        } else {
+          problem_.lA.template segment<NV>(row, n_) = lo_[kind] - offsets_[kind].col(j);
+          problem_.uA.template segment<NV>(row, n_) = hi_[kind] - offsets_[kind].col(j);
+        }
         row += n_;
       }
+    if (bounded)
+      for (Eigen::Index v = 0; v < na_; ++v)
+        if (problem_.lb[v] > problem_.ub[v]) {
+          failure = QpStatus::infeasible;
+          return false;
+        }
   }
   return true;
 }

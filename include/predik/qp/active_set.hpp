@@ -263,7 +263,10 @@ QpStatus ActiveSetSolver<Scalar_, N_, M_>::solve_core(const Problem& p, Result& 
     info_.outer_iterations = 1;
     return res.status;
   }
-  for (Eigen::Index j = 0; j < m; ++j) row_norm_(j) = p.A.row(j).norm();
+  // (a row with both sides infinite never enters W: its norm is not needed)
+  const Scalar inf = std::numeric_limits<Scalar>::infinity();
+  for (Eigen::Index j = 0; j < m; ++j)
+    row_norm_(j) = p.lA(j) > -inf || p.uA(j) < inf ? Scalar(p.A.row(j).norm()) : Scalar(0);
   int iters = 0;
   bool warm_off = false;
   if (definite) {

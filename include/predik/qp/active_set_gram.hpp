@@ -42,6 +42,8 @@ class GramDualMethod {
   void reserve(Eigen::Index n, Eigen::Index m) {
     ws_.reserve(n);
     Hinv_.resize(n, n);
+    Kinv_.resize(n, n);
+    nzi_.resize(n);
     hinv_.resize(n);
     linv_.resize(n);
     Wc_.resize(n, m);
@@ -53,6 +55,7 @@ class GramDualMethod {
     r_.resize(n);
     t_.resize(n);
     Ax_.resize(m);
+    live_.resize(m);
     inv_stamp_ = 0;
   }
 
@@ -76,6 +79,7 @@ class GramDualMethod {
       inv_stamp_ = stamp;
     }
     for (Eigen::Index j = 0; j < m; ++j) wok_(j) = false;
+    nlive_ = live_rows(p.lA, p.uA, live_);
     // x0 = -H^{-1} g
     if (diag_) {
       for (Eigen::Index i = 0; i < n; ++i) x0_(i) = -p.g(i) * hinv_(i);
@@ -159,7 +163,8 @@ class GramDualMethod {
         }
       }
       form_ax(p);
-      for (Eigen::Index j = 0; j < m; ++j) {
+      for (Eigen::Index t = 0; t < nlive_; ++t) {
+        const Eigen::Index j = live_(t);
         const Scalar l = p.lA(j), u = p.uA(j), nr0 = row_norm(j);
         if (l == u && nr0 > Scalar(0)) continue;
         const Scalar nr = nr0 > Scalar(0) ? nr0 : Scalar(1);
@@ -304,31 +309,38 @@ class GramDualMethod {
       for (Eigen::Index i = 0; i < n; ++i) hinv_(i) = Scalar(1) / (L(i, i) * L(i, i));
       return;
     }
-    // Hinv_ first holds K = L^{-1} in its lower triangle (column by column; the reciprocals of
-    // L's diagonal once, since each column is a chain of dependent steps) ...
+    // K = L^{-1} by rows (row i of K: -(1 / L_ii) sum_(l < i) L_il K_l, off the diagonal), then
+    // H^{-1} = K^T K as the sum over i of the outer products of row i of K with itself; both as
+    // axpys over contiguous rows of K and columns of Hinv_, which vectorize (a product of a row of L
+    // with a column of K, one dot product per entry, is a chain of dependent additions per entry)
     for (Eigen::Index i = 0; i < n; ++i) linv_(i) = Scalar(1) / L(i, i);
-    for (Eigen::Index j = 0; j < n; ++j) {
-      Hinv_(j, j) = linv_(j);
-      for (Eigen::Index i = j + 1; i < n; ++i) {
-        Scalar t(0);
-        for (Eigen::Index l = j; l < i; ++l) t -= L(i, l) * Hinv_(l, j);
-        Hinv_(i, j) = t * linv_(i);
+    Scalar* const kd = Kinv_.data();
+    const Eigen::Index ld = Kinv_.outerStride();
+    for (Eigen::Index i = 0; i < n; ++i) {
+      Scalar* const ki = kd + i * ld;
+      for (Eigen::Index c = 0; c < i; ++c) ki[c] = Scalar(0);
+      for (Eigen::Index l = 0; l < i; ++l) {
+        const Scalar a = L(i, l);
+        if (a == Scalar(0)) continue;
+        const Scalar* const kl = kd + l * ld;
+        for (Eigen::Index c = 0; c <= l; ++c) ki[c] += a * kl[c];
+      }
+      const Scalar d = linv_(i);
+      for (Eigen::Index c = 0; c < i; ++c) ki[c] *= -d;
+      ki[i] = d;
+    }
+    Hinv_.topLeftCorner(n, n).setZero();
+    Scalar* const hd = Hinv_.data();
+    const Eigen::Index hl = Hinv_.outerStride();
+    for (Eigen::Index i = 0; i < n; ++i) {
+      const Scalar* const ki = kd + i * ld;
+      for (Eigen::Index a = 0; a <= i; ++a) {
+        const Scalar v = ki[a];
+        if (v == Scalar(0)) continue;
+        Scalar* const ha = hd + a * hl;  // column a, rows 0..a
+        for (Eigen::Index r = 0; r <= a; ++r) ha[r] += v * ki[r];
       }
     }
-    // ... then H^{-1} = K^T K: (a, b) for a <= b is sum over i >= b of K_ia K_ib, written to
-    // the upper triangle (row a, column b reads column a and b of K below the diagonal)
-    for (Eigen::Index a = 0; a < n; ++a)
-      for (Eigen::Index b = n - 1; b >= a; --b) {
-        Scalar t(0);
-        for (Eigen::Index i = b; i < n; ++i) t += Hinv_(i, a) * Hinv_(i, b);
-        if (a == b) {
-          Hinv_(a, a) = t;
-        } else {
-          Hinv_(a, b) = t;
-        }
-      }
-    // K was overwritten only on and above the diagonal, entries (a, b) with a < b read K at
-    // (i >= b > a): untouched. Mirror the upper triangle.
     for (Eigen::Index a = 0; a < n; ++a)
       for (Eigen::Index b = a + 1; b < n; ++b) Hinv_(b, a) = Hinv_(a, b);
   }
@@ -341,8 +353,20 @@ class GramDualMethod {
       if (diag_) {
         for (Eigen::Index i = 0; i < n; ++i) w[i] = p.A(j, i) * hinv_(i);
       } else {
+        // a sparse row (the limit rows of a B-spline: one or two nonzeros among n) as a few axpys of
+        // columns of H^{-1}, a dense one as the product
         Eigen::Map<Eigen::Matrix<Scalar, Eigen::Dynamic, 1>> wm(w, n);
-        wm.noalias() = Hinv_.topLeftCorner(n, n) * p.A.row(j).transpose();
+        Eigen::Index nz = 0;
+        for (Eigen::Index i = 0; i < n; ++i) {
+          nzi_(nz) = int(i);
+          nz += p.A(j, i) != Scalar(0) ? 1 : 0;
+        }
+        if (4 * nz <= n) {
+          wm.setZero();
+          for (Eigen::Index t = 0; t < nz; ++t) wm += p.A(j, nzi_(t)) * Hinv_.col(nzi_(t)).head(n);
+        } else {
+          wm.noalias() = Hinv_.topLeftCorner(n, n) * p.A.row(j).transpose();
+        }
       }
       wok_(j) = true;
     }
@@ -469,8 +493,13 @@ class GramDualMethod {
     }
   }
 
+  /// A x on the rows with a finite side (all of A in one product when every row has one).
   void form_ax(const Problem& p) {
-    if (m_ > 0) Ax_.head(m_).noalias() = p.A * x_.head(n_);
+    if (nlive_ == m_) {
+      if (m_ > 0) Ax_.head(m_).noalias() = p.A * x_.head(n_);
+      return;
+    }
+    for (Eigen::Index t = 0; t < nlive_; ++t) Ax_(live_(t)) = p.A.row(live_(t)).dot(x_.head(n_));
   }
 
   Scalar rhs(const Problem& p, Eigen::Index c, int side) const {
@@ -490,10 +519,14 @@ class GramDualMethod {
 
   GramWorkingSet<Scalar, N> ws_;
   MatNN Hinv_;
+  MatL Kinv_;                                  // L^{-1} (dense H; row-major), on the way to Hinv_
+  Eigen::Matrix<int, N, 1> nzi_;               // the nonzero entries of a row of A (wcol)
   VecN hinv_, linv_, x0_, x_, g_, w_, r_, t_;  // linv_ = 1 / L_ii (dense H)
   MatW Wc_;
   Eigen::Matrix<bool, M, 1> wok_;
   VecM Ax_;
+  Eigen::Matrix<int, M, 1> live_;  // rows with a finite side (live_rows), nlive_ of them
+  Eigen::Index nlive_ = 0;
   Eigen::Index n_ = 0, m_ = 0;
   bool diag_ = false;
   Scalar tol_ = Scalar(1e-9), dep_tol_ = Scalar(1e-12);

@@ -15,6 +15,7 @@
 
 #include "predik/qp/active_set_factor.hpp"
 #include "predik/qp/active_set_tuning.hpp"
+#include "predik/qp/active_set_working_set.hpp"
 #include "predik/qp/problem.hpp"
 #include "predik/qp/result.hpp"
 
@@ -51,7 +52,7 @@ class WarmGuess {
 
   void reserve(Eigen::Index nn, Eigen::Index mm) {
     ax_.resize(mm);
-    yrow_.resize(mm);
+    live_.resize(mm);
     dm_.resize(nn);
     fm_.resize(nn);
     x_.resize(nn);
@@ -173,20 +174,7 @@ class WarmGuess {
       off |= bool(int(xi - l < -feas_tol(l)) | int(u - xi < -feas_tol(u)));
     }
     if (off) return false;
-    if (m > 0) {
-      ax_.head(m).noalias() = p.A * x_.head(n);
-      Eigen::Index r = 0;
-      for (Eigen::Index j = 0; j < m; ++j) {
-        const Scalar ax = ax_(j);
-        if (r < kr && wrow_(r) == j) {
-          const Scalar t = act_side_(r) == -1 ? p.uA(j) : p.lA(j);
-          if (abs(ax - t) > feas_tol(t)) return false;
-          ++r;
-          continue;
-        }
-        if (ax - p.lA(j) < -feas_tol(p.lA(j)) || p.uA(j) - ax < -feas_tol(p.uA(j))) return false;
-      }
-    }
+    if (m > 0 && !rows_hold(p, kr)) return false;
     // --- stationarity: w = H x + g + A_W^T y (in w_; A_W^T y in e1_, H x in dx_);
     //     y_B = -w_B, the residual is w_F ---
     stationarity(p, hf, kr);
@@ -352,14 +340,9 @@ class WarmGuess {
   /// w = H x + g + A_W^T y at the last minimizer x_ (in w_; A_W^T y in e1_, H x in dx_), with y
   /// the multipliers r_ of the kr rows of W.
   void stationarity(const Problem& p, const HessianFactor<Scalar, N>& hf, Eigen::Index kr) {
-    const Eigen::Index n = n_, m = m_;
-    if (m > 0) {
-      yrow_.head(m).setZero();
-      for (Eigen::Index r = 0; r < kr; ++r) yrow_(wrow_(r)) = r_(r);
-      e1_.head(n).noalias() = p.A.transpose() * yrow_.head(m);
-    } else {
-      e1_.head(n).setZero();
-    }
+    const Eigen::Index n = n_;
+    e1_.head(n).setZero();  // A_W^T y over the kr rows of W
+    for (Eigen::Index r = 0; r < kr; ++r) e1_.head(n) += r_(r) * p.A.row(wrow_(r)).transpose();
     if (hf.diag)
       dx_.head(n) = p.H.diagonal().cwiseProduct(x_.head(n));
     else
@@ -369,7 +352,7 @@ class WarmGuess {
 
   /// Marks in res the bound and row sides that x_ (the last minimizer) violates; false when none.
   bool add_violated(const Problem& p, Result& res) {
-    const Eigen::Index n = n_, m = m_;
+    const Eigen::Index n = n_;
     bool any = false;
     // an inequality side not yet in W that v violates joins it
     auto mark = [&](Scalar v, Scalar l, Scalar u, ActiveSide& side) {
@@ -383,9 +366,15 @@ class WarmGuess {
       any = true;
     };
     for (Eigen::Index i = 0; i < n; ++i) mark(x_(i), p.lb(i), p.ub(i), res.active_bounds(i));
-    if (m > 0) {
+    const Eigen::Index m = m_, nl = live_rows(p.lA, p.uA, live_);
+    if (nl == m && m > 0) {
       ax_.head(m).noalias() = p.A * x_.head(n);
       for (Eigen::Index j = 0; j < m; ++j) mark(ax_(j), p.lA(j), p.uA(j), res.active_rows(j));
+    } else {
+      for (Eigen::Index t = 0; t < nl; ++t) {
+        const Eigen::Index j = live_(t);
+        mark(p.A.row(j).dot(x_.head(n)), p.lA(j), p.uA(j), res.active_rows(j));
+      }
     }
     return any;
   }
@@ -500,20 +489,7 @@ class WarmGuess {
         if (px[i] - pl[i] < -feas_tol(pl[i]) || pu[i] - px[i] < -feas_tol(pu[i])) return false;
     }
     // --- every row feasible, the rows of W held ---
-    if (m > 0) {
-      ax_.head(m).noalias() = p.A * x_.head(n);
-      Eigen::Index r = 0;
-      for (Eigen::Index j = 0; j < m; ++j) {
-        const Scalar ax = ax_(j);
-        if (r < kr && wrow_(r) == j) {
-          const Scalar t = act_side_(r) == -1 ? p.uA(j) : p.lA(j);
-          if (abs(ax - t) > feas_tol(t)) return false;
-          ++r;
-          continue;
-        }
-        if (ax - p.lA(j) < -feas_tol(p.lA(j)) || p.uA(j) - ax < -feas_tol(p.uA(j))) return false;
-      }
-    }
+    if (m > 0 && !rows_hold(p, kr)) return false;
     // --- stationarity on F, then the signs of the multipliers of the inequalities of W ---
     const Scalar sc = Scalar(1) + std::max({hxs, gms, ats});
     if (!(res_f <= Scalar(tn::guess_stationarity) * tol_ * sc)) return false;
@@ -542,6 +518,31 @@ class WarmGuess {
     res.objective = obj;
     res.iterations = 0;
     res.status = QpStatus::optimal;
+    return true;
+  }
+
+  /// Every row with a finite side feasible at x_ and the kr rows of W held (the rows of W, in order, are
+  /// among them); A x on those rows only (all of A in one product when every row has a finite side).
+  bool rows_hold(const Problem& p, Eigen::Index kr) {
+    using std::abs;
+    const Eigen::Index n = n_, m = m_;
+    const Eigen::Index nl = live_rows(p.lA, p.uA, live_);
+    if (nl == m)
+      ax_.head(m).noalias() = p.A * x_.head(n);
+    else
+      for (Eigen::Index t = 0; t < nl; ++t) ax_(live_(t)) = p.A.row(live_(t)).dot(x_.head(n));
+    Eigen::Index r = 0;
+    for (Eigen::Index t = 0; t < nl; ++t) {
+      const Eigen::Index j = live_(t);
+      const Scalar ax = ax_(j);
+      if (r < kr && wrow_(r) == j) {
+        const Scalar b = act_side_(r) == -1 ? p.uA(j) : p.lA(j);
+        if (abs(ax - b) > feas_tol(b)) return false;
+        ++r;
+        continue;
+      }
+      if (ax - p.lA(j) < -feas_tol(p.lA(j)) || p.uA(j) - ax < -feas_tol(p.uA(j))) return false;
+    }
     return true;
   }
 
@@ -859,7 +860,8 @@ class WarmGuess {
   VecN x_, d_, v_, z_, bw_, e1_, dx_, w_, dm_;
   VecP r_;   // right-hand side, then y (padded: schur)
   VecN fm_;  // diagonal path: 1 on F, 0 on B
-  Eigen::Matrix<Scalar, M, 1> ax_, yrow_;
+  Eigen::Matrix<Scalar, M, 1> ax_;
+  Eigen::Matrix<int, M, 1> live_;  // rows with a finite side (live_rows)
   // state of each variable, free variables, rows of W, Cholesky factor of H_FF,
   // V = K^{-1} A_WF^T, Schur complement factor
   Eigen::Matrix<int, N, 1> act_side_, fix_, free_, fixed_, wrow_;

@@ -8,10 +8,25 @@
 
 #include <Eigen/Core>
 #include <cmath>
+#include <limits>
 
 #include "predik/qp/active_set_tuning.hpp"
 
 namespace predik::detail {
+
+/// The rows of A with a finite side (rows with both sides infinite never bind: the IK keeps its
+/// limits that became bounds as such rows), in order, into `live`; returns their number.
+template <class VecL, class VecI>
+Eigen::Index live_rows(const VecL& lA, const VecL& uA, VecI& live) {
+  using Scalar = typename VecL::Scalar;
+  const Scalar inf = std::numeric_limits<Scalar>::infinity();
+  Eigen::Index k = 0;
+  for (Eigen::Index j = 0; j < lA.size(); ++j) {
+    live(k) = int(j);
+    k += lA(j) > -inf || uA(j) < inf ? 1 : 0;
+  }
+  return k;
+}
 
 template <class Scalar, int N>
 class GramWorkingSet {
