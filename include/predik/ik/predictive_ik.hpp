@@ -22,7 +22,8 @@
 /// (Euler, ExplicitNextStep, NewmarkBeta) the limits are box bounds on alpha;
 /// otherwise they are rows of A, except the limits of an instant and kind that only one
 /// block of alpha moves (one nonzero coefficient of the map): those are bounds on that
-/// block (the tightest of them), and their rows are kept empty with infinite sides.
+/// block (the tightest of them), and their rows get infinite sides (unless the bounds
+/// exclude each other: then every limit is a row, and the solver reports infeasible).
 ///
 /// `step()` builds the QP from the current state, solves it warm-started from
 /// the previous working set and, only when the solver reports `optimal` with a
@@ -468,12 +469,6 @@ void PredictiveIK<Model, Param, SolverArg, Tasks>::build_constant_parts() {
           }
         if (nonzero != 1) only = -1;
         if (!limited_[kind]) continue;
-        if (only >= 0) {  // bounds on block `only` (assemble); the rows stay empty
-          problem_.lA.template segment<NV>(row, n_).setConstant(-std::numeric_limits<Scalar>::infinity());
-          problem_.uA.template segment<NV>(row, n_).setConstant(std::numeric_limits<Scalar>::infinity());
-          row += n_;
-          continue;
-        }
         for (Eigen::Index k = 0; k < n_; ++k, ++row)
           for (int i = 0; i < B; ++i) problem_.A(row, i * n_ + k) = map(kind).C(j, i);
       }
@@ -582,8 +577,10 @@ bool PredictiveIK<Model, Param, SolverArg, Tasks>::assemble(QpStatus& failure) {
       for (int kind = 0; kind < kNumDerivatives; ++kind) {
         if (!limited_[kind]) continue;
         const int only = bound_block_[std::size_t(j)][std::size_t(kind)];
-        if (only >= 0) {  // lo <= c alpha_only + d <= hi, one coordinate at a time
+        if (only >= 0) {  // lo <= c alpha_only + d <= hi, one coordinate at a time; the rows are inactive
           bounded = true;
+          problem_.lA.template segment<NV>(row, n_).setConstant(-inf);
+          problem_.uA.template segment<NV>(row, n_).setConstant(inf);
           const Scalar c = map(kind).C(j, only);
           for (Eigen::Index k = 0; k < n_; ++k) {
             const Scalar d = offsets_[kind](k, j);
@@ -599,12 +596,21 @@ bool PredictiveIK<Model, Param, SolverArg, Tasks>::assemble(QpStatus& failure) {
         }
         row += n_;
       }
+    bool empty = false;
     if (bounded)
-      for (Eigen::Index v = 0; v < na_; ++v)
-        if (problem_.lb[v] > problem_.ub[v]) {
-          failure = QpStatus::infeasible;
-          return false;
+      for (Eigen::Index v = 0; v < na_; ++v) empty = empty || problem_.lb[v] > problem_.ub[v];
+    if (empty) {  // limits that exclude each other: as rows, for the solver to decide (and a QP that can be written)
+      problem_.lb.setConstant(-inf);
+      problem_.ub.setConstant(inf);
+      row = task_rows_;
+      for (int j = 0; j < P; ++j)
+        for (int kind = 0; kind < kNumDerivatives; ++kind) {
+          if (!limited_[kind]) continue;
+          problem_.lA.template segment<NV>(row, n_) = lo_[kind] - offsets_[kind].col(j);
+          problem_.uA.template segment<NV>(row, n_) = hi_[kind] - offsets_[kind].col(j);
+          row += n_;
         }
+    }
   }
   return true;
 }
