@@ -1,7 +1,7 @@
 # libpredik: the common double instantiations and the non-template functions,
 # compiled once (include/predik/config.hpp). One file per heavy instantiation,
 # so that the files build in parallel and none takes long.
-predik_lib_src = ['kinematic_tree.cpp', 'predictive_ik_euler.cpp', 'predictive_ik_explicit.cpp',
+predik_lib_src = ['kinematic_tree.cpp', 'active_set_13_6.cpp', 'predictive_ik_euler.cpp', 'predictive_ik_explicit.cpp',
                   'predictive_ik_newmark.cpp', 'predictive_ik_bspline.cpp', 'planar4_a.cpp', 'planar4_b.cpp',
                   'retarget.cpp', 'retarget_io.cpp', 'bvh.cpp', 'qp_json.cpp']
 predik_lib_deps = [predik_dep, dependency('nlohmann_json')]
@@ -13,9 +13,10 @@ if nlopt_dep.found()
   predik_lib_src += 'nlopt_slsqp.cpp'
   predik_lib_deps += predik_nlopt_dep
 endif
-# The active-set solvers, at -O1 at least: in an unoptimized build (the test command's sanitizer pass) the test
-# programs that solve thousands of QPs through them run several times faster, for seconds more of compile time.
-predik_qp_part = static_library('predik_qp', 'active_set.cpp', 'active_set_13_6.cpp',
+# The active-set solver with run-time sizes, at -O1 at least: in an unoptimized build (the test command's
+# sanitizer pass) the test programs that solve thousands of QPs through it run about twice as fast, for 10 s
+# more of compile time.
+predik_qp_part = static_library('predik_qp', 'active_set.cpp',
   override_options: get_option('optimization') == '0' ? ['optimization=1'] : [],
   cpp_args: ['-DPREDIK_SEPARATE_COMPILATION=1'],
   dependencies: predik_lib_deps)
