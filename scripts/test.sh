@@ -40,7 +40,7 @@ run_suite release build-test -Doptimization=2 -Ddebug=false -Db_ndebug=false -Dw
 # where clang 14 cannot deduce them; the examples, which use the short form, are
 # left out of this pass). -O0: half of clang's -O1 compile time on these files;
 # the tests run slower there, hence the longer timeouts (the QP solver of libpredik
-# are compiled at -O1, src/lib/meson.build). UBSan's null and alignment checks are
+# is compiled at -O1, src/lib/meson.build). UBSan's null and alignment checks are
 # left out: AddressSanitizer already stops on a null or wild access (with g++ they
 # doubled the compile time of every file on Eigen's code); the other checks
 # (overflow, float-to-int, shifts, bounds, ...) stay.
