@@ -545,24 +545,31 @@ bool PredictiveIK<Model, Param, SolverArg, Tasks>::assemble(QpStatus& failure) {
   // Limits.
   problem_.lb.setConstant(-inf);
   problem_.ub.setConstant(inf);
+  // lo <= c alpha_block + d <= hi at instant j, one coordinate at a time, intersected with the bounds so far
+  auto tighten_bounds = [&](int kind, int j, Scalar c, Eigen::Index block) {
+    for (Eigen::Index k = 0; k < n_; ++k) {
+      const Scalar d = offsets_[kind](k, j);
+      Scalar l = (lo_[kind][k] - d) / c, u = (hi_[kind][k] - d) / c;
+      if (c < Scalar(0)) std::swap(l, u);
+      const Eigen::Index v = block * n_ + k;
+      if (l > problem_.lb[v]) problem_.lb[v] = l;
+      if (u < problem_.ub[v]) problem_.ub[v] = u;
+    }
+  };
   if constexpr (kBox) {
     for (int kind = 0; kind < kNumDerivatives; ++kind) {
       if (!limited_[kind]) continue;
       const Scalar c = map(kind).C(0, 0);
-      for (Eigen::Index k = 0; k < n_; ++k) {
+      if (c != Scalar(0)) {
+        tighten_bounds(kind, 0, c, 0);
+        continue;
+      }
+      for (Eigen::Index k = 0; k < n_; ++k) {  // alpha cannot move it: the limit holds or the step fails
         const Scalar d = offsets_[kind](k, 0);
-        const Scalar lo = lo_[kind][k], hi = hi_[kind][k];
-        if (c == Scalar(0)) {
-          if (d < lo - fixed_limit_tolerance_ || d > hi + fixed_limit_tolerance_) {
-            failure = QpStatus::infeasible;
-            return false;
-          }
-          continue;
+        if (d < lo_[kind][k] - fixed_limit_tolerance_ || d > hi_[kind][k] + fixed_limit_tolerance_) {
+          failure = QpStatus::infeasible;
+          return false;
         }
-        Scalar l = (lo - d) / c, u = (hi - d) / c;
-        if (c < Scalar(0)) std::swap(l, u);
-        if (l > problem_.lb[k]) problem_.lb[k] = l;
-        if (u < problem_.ub[k]) problem_.ub[k] = u;
       }
     }
     for (Eigen::Index k = 0; k < n_; ++k)
@@ -571,28 +578,23 @@ bool PredictiveIK<Model, Param, SolverArg, Tasks>::assemble(QpStatus& failure) {
         return false;
       }
   } else {
+    auto limit_rows = [&](int j, int kind, Eigen::Index row) {
+      problem_.lA.template segment<NV>(row, n_) = lo_[kind] - offsets_[kind].col(j);
+      problem_.uA.template segment<NV>(row, n_) = hi_[kind] - offsets_[kind].col(j);
+    };
     Eigen::Index row = task_rows_;
     bool bounded = false;
     for (int j = 0; j < P; ++j)
       for (int kind = 0; kind < kNumDerivatives; ++kind) {
         if (!limited_[kind]) continue;
         const int only = bound_block_[std::size_t(j)][std::size_t(kind)];
-        if (only >= 0) {  // lo <= c alpha_only + d <= hi, one coordinate at a time; the rows are inactive
+        if (only >= 0) {  // bounds on the one block the limit involves; its rows are inactive
           bounded = true;
           problem_.lA.template segment<NV>(row, n_).setConstant(-inf);
           problem_.uA.template segment<NV>(row, n_).setConstant(inf);
-          const Scalar c = map(kind).C(j, only);
-          for (Eigen::Index k = 0; k < n_; ++k) {
-            const Scalar d = offsets_[kind](k, j);
-            Scalar l = (lo_[kind][k] - d) / c, u = (hi_[kind][k] - d) / c;
-            if (c < Scalar(0)) std::swap(l, u);
-            const Eigen::Index v = only * n_ + k;
-            if (l > problem_.lb[v]) problem_.lb[v] = l;
-            if (u < problem_.ub[v]) problem_.ub[v] = u;
-          }
+          tighten_bounds(kind, j, map(kind).C(j, only), only);
         } else {
-          problem_.lA.template segment<NV>(row, n_) = lo_[kind] - offsets_[kind].col(j);
-          problem_.uA.template segment<NV>(row, n_) = hi_[kind] - offsets_[kind].col(j);
+          limit_rows(j, kind, row);
         }
         row += n_;
       }
@@ -606,8 +608,7 @@ bool PredictiveIK<Model, Param, SolverArg, Tasks>::assemble(QpStatus& failure) {
       for (int j = 0; j < P; ++j)
         for (int kind = 0; kind < kNumDerivatives; ++kind) {
           if (!limited_[kind]) continue;
-          problem_.lA.template segment<NV>(row, n_) = lo_[kind] - offsets_[kind].col(j);
-          problem_.uA.template segment<NV>(row, n_) = hi_[kind] - offsets_[kind].col(j);
+          limit_rows(j, kind, row);
           row += n_;
         }
     }
