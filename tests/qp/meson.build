@@ -9,7 +9,7 @@ nomalloc_args = test_args + ['-DEIGEN_RUNTIME_NO_MALLOC']
 test_solvers = static_library('test_solvers', 'test_solvers_dynamic.cpp',
   'test_solvers_13_6.cpp', 'test_solvers_12_6.cpp', 'test_solvers_6_1.cpp', 'test_solvers_12_192.cpp',
   'test_solvers_60_240.cpp', 'test_solvers_60_144.cpp', 'test_solvers_12_96.cpp', 'test_solvers_60_192.cpp',
-  'test_solvers_60_48.cpp',
+  'test_solvers_60_48.cpp', 'test_solvers_17_11.cpp',
   override_options: get_option('b_sanitize') == 'none' ? ['optimization=1'] : [],
   dependencies: test_deps, cpp_args: nomalloc_args)
 

@@ -22,4 +22,6 @@ extern template class ActiveSetSolver<double, 60, 144>;
 extern template class ActiveSetSolver<double, 12, 96>;
 extern template class ActiveSetSolver<double, 60, 192>;
 extern template class ActiveSetSolver<double, 60, 48>;
+// the static Newmark IK of test_ik_static_tasks.cpp (6 joints; 2 + 3 + 6 task rows, one slack each)
+extern template class ActiveSetSolver<double, 17, 11>;
 }  // namespace predik
