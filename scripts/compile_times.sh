@@ -8,20 +8,12 @@
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 cd "$root"
-bash scripts/deps.sh
+bash scripts/deps.sh time
 dir=${1:-build-times}
 log="$root/$dir.cpu.log"
 rm -rf "$dir" "$log"
-wrap=$(mktemp /tmp/predik-cxx.XXXXXX)
-cat >"$wrap" <<'WRAP'
-#!/usr/bin/env bash
-out=""; prev=""
-for a in "$@"; do [ "$prev" = "-o" ] && out=$a; prev=$a; done
-exec /usr/bin/time -a -o "$PREDIK_TIME_LOG" -f "%U %S %M $out" g++ "$@"
-WRAP
-chmod +x "$wrap"
-export PREDIK_TIME_LOG="$log"
-CXX="$wrap" meson setup "$dir" -Doptimization=2 -Ddebug=false -Db_ndebug=false >/dev/null
+export PREDIK_CPU_LOG="$log"
+CXX="$root/scripts/time_cxx.sh g++" PREDIK_CPU_LOG= meson setup "$dir" -Doptimization=2 -Ddebug=false -Db_ndebug=false >/dev/null
 start=$(date +%s)
 ninja -C "$dir" -j "$(nproc)" >/dev/null
 end=$(date +%s)
@@ -34,4 +26,4 @@ flags=(-std=c++20 -O2 -Iinclude -Isrc $(pkg-config --cflags eigen3 urdfdom) -DPR
 /usr/bin/time -f "  header-only:        %U s user + %S s sys" g++ "${flags[@]}" -c examples/04_urdf_pose_ik.cpp -o /tmp/predik-04-h.o
 /usr/bin/time -f "  linked (libpredik): %U s user + %S s sys" g++ "${flags[@]}" -DPREDIK_SEPARATE_COMPILATION=1 \
   -c examples/04_urdf_pose_ik.cpp -o /tmp/predik-04-l.o
-rm -f "$wrap" /tmp/predik-04-h.o /tmp/predik-04-l.o
+rm -f /tmp/predik-04-h.o /tmp/predik-04-l.o

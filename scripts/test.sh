@@ -6,21 +6,36 @@
 set -uo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 cd "$root"
+extra=(clang-format)  # the test 'format'
+[ -n "${PREDIK_CPU_LOG:-}" ] && extra+=(time)  # /usr/bin/time, for the CPU log below
 if [ "${PREDIK_SKIP_SANITIZERS:-0}" != 1 ]; then
-  bash scripts/deps.sh clang libclang-rt-14-dev || exit 1  # the sanitizer pass is built with clang
+  bash scripts/deps.sh clang libclang-rt-14-dev "${extra[@]}" || exit 1  # the sanitizer pass is built with clang
 else
-  bash scripts/deps.sh || exit 1
+  bash scripts/deps.sh "${extra[@]}" || exit 1
 fi
 jobs=$(nproc)
 passed=0; failed=0
+# PREDIK_CPU_LOG=PREFIX: the compilers of a new build dir run under scripts/time_cxx.sh, which logs every
+# file's CPU time to PREFIX.PASS; each pass then prints its total and its heaviest files (.ci/run sets it)
+cpu_log=${PREDIK_CPU_LOG:-}
+cpu_summary() {  # log file, pass name
+  [ -s "$1" ] || return 0
+  grep '\.o$' "$1" | awk -v name="$2" '{c = $1 + $2; s += c; n++; if (c > 20) o++; if (c > m) {m = c; f = $4}}
+    END {printf "[%s] compile CPU: %d files, %.0f s in all, %d over 20 s, heaviest %.1f s (%s)\n", name, n, s, o, m, f}'
+  grep '\.o$' "$1" | awk '{printf "    %6.1f s  %s\n", $1 + $2, $4}' | sort -rn | head -5
+}
 run_suite() {  # name, build dir, meson setup args...
   local name=$1 dir=$2; shift 2
   if [ ! -f "$dir/build.ninja" ]; then
-    meson setup "$dir" "$@" >/dev/null || { echo "meson setup failed for $name"; failed=$((failed + 1)); return; }
+    local cxx=${CXX:-c++}
+    [ -n "$cpu_log" ] && cxx="$root/scripts/time_cxx.sh $cxx"
+    CXX=$cxx PREDIK_CPU_LOG= meson setup "$dir" "$@" >/dev/null || { echo "meson setup failed for $name"; failed=$((failed + 1)); return; }
   else
     meson configure "$dir" "$@" >/dev/null || { echo "meson configure failed for $name"; failed=$((failed + 1)); return; }
   fi
-  ninja -C "$dir" -j "$jobs" >"$dir/build.out" 2>&1 || { tail -50 "$dir/build.out"; echo "build failed for $name"; failed=$((failed + 1)); return; }
+  [ -n "$cpu_log" ] && rm -f "$cpu_log.$name"
+  PREDIK_CPU_LOG=${cpu_log:+$cpu_log.$name} ninja -C "$dir" -j "$jobs" >"$dir/build.out" 2>&1 || { tail -50 "$dir/build.out"; echo "build failed for $name"; failed=$((failed + 1)); return; }
+  [ -n "$cpu_log" ] && cpu_summary "$cpu_log.$name" "$name"
   meson test -C "$dir" --print-errorlogs --num-processes "$jobs" --timeout-multiplier "${TIMEOUT_MULTIPLIER:-4}" |
     tee "$dir/test.out"
   local rc=${PIPESTATUS[0]} ok fail

@@ -7,6 +7,11 @@ test_args = ['-DPREDIK_SOURCE_DIR="' + meson.project_source_root() + '"']
 # One fragment per layer; each defines its own test executables.
 test('umbrella', executable('test_umbrella', 'test_umbrella.cpp', link_with: test_main, dependencies: test_deps, cpp_args: test_args))
 
+# the C++ files stay formatted as .clang-format says (scripts/test.sh installs clang-format)
+if find_program('clang-format', required: false).found()
+  test('format', find_program('../scripts/check_format.sh'), args: [meson.project_source_root()])
+endif
+
 subdir('spatial')
 subdir('kinematics')
 subdir('urdf')
