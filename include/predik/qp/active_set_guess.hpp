@@ -19,6 +19,13 @@
 #include "predik/qp/problem.hpp"
 #include "predik/qp/result.hpp"
 
+#if (defined(__GNUC__) || defined(__clang__)) && defined(__AVX2__) && defined(__FMA__) && !defined(PREDIK_NO_SIMD)
+#define PREDIK_QP_AVX2 1
+#include <immintrin.h>
+#else
+#define PREDIK_QP_AVX2 0
+#endif
+
 namespace predik::detail {
 
 namespace tn = active_set_tuning;
@@ -395,9 +402,8 @@ class WarmGuess {
       const Scalar* abase = p.A.data();
       const Eigen::Index as = p.A.outerStride();
       const bool g0 = kr == 0 || p.g.cwiseAbs().maxCoeff() == Scalar(0);
-      gram<true>(
-          kr, n, [this, abase, as](Eigen::Index q) { return abase + Eigen::Index(wrow_(q)) * as; }, dm_.data(),
-          g0 ? nullptr : p.g.data(), Scalar(-1));
+      const auto row = [this, abase, as](Eigen::Index q) { return abase + Eigen::Index(wrow_(q)) * as; };
+      gram(kr, n, row, dm_.data(), g0 ? nullptr : p.g.data(), Scalar(-1), kr > 1 ? single_tail(kr, n, row) : n);
     }
     if (!schur(kr)) return false;
     // t = A_W^T y (in e1_), two rows per pass
@@ -574,159 +580,236 @@ class WarmGuess {
     gram_lower(kr, n);
   }
 
-  /// d0[c] = sum_(i < l4) a[c][i] b0_i and d1[c] = sum_(i < l4) a[c][i] b1_i with b = v w (kWeighted) or
-  /// b = v (l4 a multiple of 4): gram's block of four vectors against two. Fused multiply-adds on
-  /// Eigen's packets where a packet is four doubles and the target has FMA; fixed-size arrays otherwise.
-  template <bool kWeighted>
-  static void tile(const Scalar* const a[4], const Scalar* v0, const Scalar* v1, const Scalar* w, Eigen::Index l4,
-                   Scalar d0[4], Scalar d1[4]) {
-#if defined(__FMA__)
-    if constexpr (std::is_same_v<Scalar, double> && int(Eigen::internal::packet_traits<double>::size) == 4) {
-      namespace ei = Eigen::internal;
-      using P = typename ei::packet_traits<double>::type;
-      P s0 = ei::pset1<P>(0.0), s1 = s0, s2 = s0, s3 = s0, t0 = s0, t1 = s0, t2 = s0, t3 = s0;
-      for (Eigen::Index i = 0; i < l4; i += 4) {
-        P b0 = ei::ploadu<P>(v0 + i), b1 = ei::ploadu<P>(v1 + i);
-        if constexpr (kWeighted) {
-          const P wv = ei::ploadu<P>(w + i);
-          b0 = ei::pmul(b0, wv);
-          b1 = ei::pmul(b1, wv);
+  /// The first entry s of the trailing entries [s, len) in which at most one of the kr vectors
+  /// row(q) is nonzero (the slack columns of an IK task: one -1 each), a multiple of four or len.
+  /// Those entries add nothing to a product of two different vectors. Four entries at a time from
+  /// the last whole packet back (masks of the entries seen nonzero once and twice), the entries
+  /// past it one by one; a packet with an entry nonzero in two vectors ends the scan.
+  template <class RowFn>
+  static Eigen::Index single_tail(Eigen::Index kr, Eigen::Index len, RowFn row) {
+    const Eigen::Index l4 = len & ~Eigen::Index(3);
+    for (Eigen::Index i = l4; i < len; ++i) {
+      int nz = 0;
+      for (Eigen::Index q = 0; q < kr; ++q) nz += row(q)[i] != Scalar(0) ? 1 : 0;
+      if (nz > 1) return len;
+    }
+    Eigen::Index s = l4;
+#if PREDIK_QP_AVX2
+    if constexpr (std::is_same_v<Scalar, double>) {
+      const __m256d zero = _mm256_setzero_pd();
+      while (s > 0) {
+        const Eigen::Index i = s - 4;
+        __m256d seen = zero, twice = zero;
+        for (Eigen::Index q = 0; q < kr; ++q) {
+          const __m256d nz = _mm256_cmp_pd(_mm256_loadu_pd(row(q) + i), zero, _CMP_NEQ_UQ);
+          twice = _mm256_or_pd(twice, _mm256_and_pd(seen, nz));
+          seen = _mm256_or_pd(seen, nz);
         }
-        const P c0 = ei::ploadu<P>(a[0] + i), c1 = ei::ploadu<P>(a[1] + i), c2 = ei::ploadu<P>(a[2] + i),
-                c3 = ei::ploadu<P>(a[3] + i);
-        s0 = ei::pmadd(c0, b0, s0);
-        s1 = ei::pmadd(c1, b0, s1);
-        s2 = ei::pmadd(c2, b0, s2);
-        s3 = ei::pmadd(c3, b0, s3);
-        t0 = ei::pmadd(c0, b1, t0);
-        t1 = ei::pmadd(c1, b1, t1);
-        t2 = ei::pmadd(c2, b1, t2);
-        t3 = ei::pmadd(c3, b1, t3);
+        if (_mm256_movemask_pd(twice) != 0) break;
+        s = i;
       }
-      d0[0] = ei::predux(s0);
-      d0[1] = ei::predux(s1);
-      d0[2] = ei::predux(s2);
-      d0[3] = ei::predux(s3);
-      d1[0] = ei::predux(t0);
-      d1[1] = ei::predux(t1);
-      d1[2] = ei::predux(t2);
-      d1[3] = ei::predux(t3);
-      return;
+      return s;
     }
 #endif
-    using Pk = Eigen::Array<Scalar, 4, 1>;
-    using Mp = Eigen::Map<const Pk, Eigen::Unaligned>;
-    Pk s0 = Pk::Zero(), s1 = Pk::Zero(), s2 = Pk::Zero(), s3 = Pk::Zero();
-    Pk t0 = Pk::Zero(), t1 = Pk::Zero(), t2 = Pk::Zero(), t3 = Pk::Zero();
-    for (Eigen::Index i = 0; i < l4; i += 4) {
-      Pk b0 = Mp(v0 + i), b1 = Mp(v1 + i);
-      if constexpr (kWeighted) {
-        b0 *= Mp(w + i);
-        b1 *= Mp(w + i);
+    while (s > 0) {
+      const Eigen::Index i = s - 4;
+      unsigned seen = 0, twice = 0;
+      for (Eigen::Index q = 0; q < kr; ++q) {
+        const Scalar* a = row(q) + i;
+        for (unsigned c = 0; c < 4; ++c) {
+          const unsigned nz = unsigned(a[c] != Scalar(0)) << c;
+          twice |= seen & nz;
+          seen |= nz;
+        }
       }
-      const Pk c0 = Mp(a[0] + i), c1 = Mp(a[1] + i), c2 = Mp(a[2] + i), c3 = Mp(a[3] + i);
-      s0 += c0 * b0;
-      s1 += c1 * b0;
-      s2 += c2 * b0;
-      s3 += c3 * b0;
-      t0 += c0 * b1;
-      t1 += c1 * b1;
-      t2 += c2 * b1;
-      t3 += c3 * b1;
+      if (twice != 0) break;
+      s = i;
     }
-    d0[0] = s0.sum();
-    d0[1] = s1.sum();
-    d0[2] = s2.sum();
-    d0[3] = s3.sum();
-    d1[0] = t0.sum();
-    d1[1] = t1.sum();
-    d1[2] = t2.sum();
-    d1[3] = t3.sum();
+    return s;
   }
 
   /// S_(q, r) = sum_i a_q[i] w_i a_r[i] for q >= r over the first len entries of the kr vectors
-  /// a_q = row(q), and r_(r) = sign sum_i a_r[i] w_i h_i - bw_(r) (-bw_(r) when h is null), with
-  /// w = 1 unless kWeighted (the weights scale the two vectors a_r as they are loaded). Blocks of
-  /// four vectors q against two r, then the right-hand side four vectors at a time, in vector
-  /// accumulators (explicit SIMD through fixed-size Eigen arrays; a plain loop would not vectorize a
-  /// reduction); a block's vectors past the last repeat a_r. Only S_(q, r) with q >= r is written.
-  template <bool kWeighted, class RowFn>
-  void gram(Eigen::Index kr, Eigen::Index len, RowFn row, const Scalar* w, const Scalar* h, Scalar sign) {
+  /// a_q = row(q), and r_(r) = sign sum_i a_r[i] w_i h_i - bw_(r) (-bw_(r) when h is null), with w = 1
+  /// when w is null (the weights scale the two vectors a_r as they are loaded). Blocks of four vectors q
+  /// against two r;
+  /// the blocks below the diagonal run over the first pair_len entries only (the entries after them are
+  /// nonzero in at most one a_q: single_tail), the blocks on it over all len. Only the lower triangle
+  /// of S_ is meant: the vector path also writes entries above the diagonal and in the kPad rows after
+  /// row kr (schur clears those).
+  template <class RowFn>
+  void gram(Eigen::Index kr, Eigen::Index len, RowFn row, const Scalar* w, const Scalar* h, Scalar sign,
+            Eigen::Index pair_len) {
+#if PREDIK_QP_AVX2
+    if constexpr (std::is_same_v<Scalar, double>) {
+      if (w != nullptr)
+        gram_avx2<true>(kr, len, row, w, h, sign, pair_len);
+      else
+        gram_avx2<false>(kr, len, row, w, h, sign, pair_len);
+      return;
+    }
+#endif
+    // in fixed-size arrays of four (a plain loop would not vectorize a reduction); a block's vectors
+    // past the last repeat a_r
     using Pk = Eigen::Array<Scalar, 4, 1>;
     using Mp = Eigen::Map<const Pk, Eigen::Unaligned>;
-    const Eigen::Index l4 = len & ~Eigen::Index(3);
-    auto load_w = [=](const Scalar* v, Eigen::Index i) -> Pk {
-      if constexpr (kWeighted)
-        return Mp(v + i) * Mp(w + i);
-      else
-        return Mp(v + i);
-    };
-    auto at_w = [=](const Scalar* v, Eigen::Index i) -> Scalar {
-      if constexpr (kWeighted)
-        return v[i] * w[i];
-      else
-        return v[i];
-    };
+    auto wt = [w](const Scalar* v, Eigen::Index i) -> Pk { return w != nullptr ? Pk(Mp(v + i) * Mp(w + i)) : Pk(Mp(v + i)); };
+    auto wt1 = [w](const Scalar* v, Eigen::Index i) { return w != nullptr ? v[i] * w[i] : v[i]; };
     for (Eigen::Index r = 0; r < kr; r += 2) {
       const bool two = r + 1 < kr;
       const Scalar* v0 = row(r);
       const Scalar* v1 = two ? row(r + 1) : v0;
       for (Eigen::Index q = r; q < kr; q += 4) {
-        const Scalar* a0 = row(q);
-        const Scalar* a1 = q + 1 < kr ? row(q + 1) : v0;
-        const Scalar* a2 = q + 2 < kr ? row(q + 2) : v0;
-        const Scalar* a3 = q + 3 < kr ? row(q + 3) : v0;
-        const Scalar* const ac[4] = {a0, a1, a2, a3};
-        Scalar d0[4], d1[4];
-        tile<kWeighted>(ac, v0, v1, w, l4, d0, d1);
-        for (Eigen::Index i = l4; i < len; ++i) {
-          const Scalar b0 = at_w(v0, i), b1 = at_w(v1, i);
+        const Eigen::Index to = q == r ? len : pair_len, t4 = to & ~Eigen::Index(3);
+        const Scalar* ac[4];
+        for (int c = 0; c < 4; ++c) ac[c] = q + c < kr ? row(q + c) : v0;
+        Pk s[4], t[4];
+        for (int c = 0; c < 4; ++c) s[c] = t[c] = Pk::Zero();
+        for (Eigen::Index i = 0; i < t4; i += 4) {
+          const Pk b0 = wt(v0, i), b1 = wt(v1, i);
           for (int c = 0; c < 4; ++c) {
-            d0[c] += ac[c][i] * b0;
-            d1[c] += ac[c][i] * b1;
+            s[c] += Mp(ac[c] + i) * b0;
+            t[c] += Mp(ac[c] + i) * b1;
           }
         }
         for (Eigen::Index c = 0; c < 4 && q + c < kr; ++c) {
-          S_(q + c, r) = d0[c];
-          if (two && q + c > r) S_(q + c, r + 1) = d1[c];
+          Scalar d0 = s[c].sum(), d1 = t[c].sum();
+          for (Eigen::Index i = t4; i < to; ++i) {
+            d0 += ac[c][i] * wt1(v0, i);
+            d1 += ac[c][i] * wt1(v1, i);
+          }
+          S_(q + c, r) = d0;
+          if (two && q + c > r) S_(q + c, r + 1) = d1;
         }
       }
     }
-    for (Eigen::Index r = 0; r < kr; r += 4) {
-      Scalar d[4] = {Scalar(0), Scalar(0), Scalar(0), Scalar(0)};
+    const Eigen::Index l4 = len & ~Eigen::Index(3);
+    for (Eigen::Index r = 0; r < kr; ++r) {
+      Scalar d(0);
       if (h != nullptr) {
-        const Scalar* a0 = row(r);
-        const Scalar* a1 = r + 1 < kr ? row(r + 1) : a0;
-        const Scalar* a2 = r + 2 < kr ? row(r + 2) : a0;
-        const Scalar* a3 = r + 3 < kr ? row(r + 3) : a0;
-        Pk s0 = Pk::Zero(), s1 = Pk::Zero(), s2 = Pk::Zero(), s3 = Pk::Zero();
+        const Scalar* b = row(r);
+        Pk s0 = Pk::Zero();
+        for (Eigen::Index i = 0; i < l4; i += 4) s0 += Mp(b + i) * wt(h, i);
+        d = s0.sum();
+        for (Eigen::Index i = l4; i < len; ++i) d += b[i] * wt1(h, i);
+      }
+      r_(r) = sign * d - bw_(r);
+    }
+  }
+
+#if PREDIK_QP_AVX2
+  /// The four sums of the packets s0, s1, s2, s3, in order, in one packet.
+  static __m256d sum4(__m256d s0, __m256d s1, __m256d s2, __m256d s3) {
+    const __m256d h01 = _mm256_hadd_pd(s0, s1), h23 = _mm256_hadd_pd(s2, s3);  // pairs, per 128-bit half
+    return _mm256_add_pd(_mm256_permute2f128_pd(h01, h23, 0x20), _mm256_permute2f128_pd(h01, h23, 0x31));
+  }
+
+  /// gram for double with AVX2 and FMA: blocks of four (or, for the last two, two) vectors a_q against
+  /// two a_r (weighted by w when kWeighted), the entries past the last whole packet as one masked packet, the four (two) sums of a
+  /// column of the block reduced together and stored as one packet into S_'s column r (contiguous).
+  template <bool kWeighted, class RowFn>
+  void gram_avx2(Eigen::Index kr, Eigen::Index len, RowFn row, const double* w, const double* h, double sign,
+                 Eigen::Index pair_len) {
+    double* const S = S_.data();
+    const Eigen::Index ld = S_.outerStride();
+    const __m256d zero = _mm256_setzero_pd();
+    const __m256i lanes = _mm256_setr_epi64x(0, 1, 2, 3);
+    auto tail_mask = [&lanes](Eigen::Index rem) { return _mm256_cmpgt_epi64(_mm256_set1_epi64x(rem), lanes); };
+    // the weighted b = a w, loaded whole or masked
+    auto ld_w = [w](const double* v, Eigen::Index i) {
+      if constexpr (kWeighted)
+        return _mm256_mul_pd(_mm256_loadu_pd(v + i), _mm256_loadu_pd(w + i));
+      else
+        return _mm256_loadu_pd(v + i);
+    };
+    auto ld_wm = [w](const double* v, Eigen::Index i, __m256i m) {
+      if constexpr (kWeighted)
+        return _mm256_mul_pd(_mm256_maskload_pd(v + i, m), _mm256_maskload_pd(w + i, m));
+      else
+        return _mm256_maskload_pd(v + i, m);
+    };
+    for (Eigen::Index r = 0; r < kr; r += 2) {
+      const bool two = r + 1 < kr;
+      const double* v0 = row(r);
+      const double* v1 = two ? row(r + 1) : v0;
+      for (Eigen::Index q = r; q < kr; q += 4) {
+        const Eigen::Index to = q == r ? len : pair_len, t4 = to & ~Eigen::Index(3);
+        const bool tail = t4 < to;
+        const __m256i mask = tail_mask(to - t4);
+        const double* a0 = row(q);
+        const double* a1 = q + 1 < kr ? row(q + 1) : a0;
+        if (q + 2 < kr) {
+          const double* a2 = row(q + 2);
+          const double* a3 = q + 3 < kr ? row(q + 3) : a0;
+          __m256d s0 = zero, s1 = zero, s2 = zero, s3 = zero, t0 = zero, t1 = zero, t2 = zero, t3 = zero;
+          auto step = [&](__m256d b0, __m256d b1, __m256d c0, __m256d c1, __m256d c2, __m256d c3) {
+            s0 = _mm256_fmadd_pd(c0, b0, s0);
+            s1 = _mm256_fmadd_pd(c1, b0, s1);
+            s2 = _mm256_fmadd_pd(c2, b0, s2);
+            s3 = _mm256_fmadd_pd(c3, b0, s3);
+            t0 = _mm256_fmadd_pd(c0, b1, t0);
+            t1 = _mm256_fmadd_pd(c1, b1, t1);
+            t2 = _mm256_fmadd_pd(c2, b1, t2);
+            t3 = _mm256_fmadd_pd(c3, b1, t3);
+          };
+          for (Eigen::Index i = 0; i < t4; i += 4)
+            step(ld_w(v0, i), ld_w(v1, i), _mm256_loadu_pd(a0 + i), _mm256_loadu_pd(a1 + i), _mm256_loadu_pd(a2 + i),
+                 _mm256_loadu_pd(a3 + i));
+          if (tail)
+            step(ld_wm(v0, t4, mask), ld_wm(v1, t4, mask), _mm256_maskload_pd(a0 + t4, mask),
+                 _mm256_maskload_pd(a1 + t4, mask), _mm256_maskload_pd(a2 + t4, mask),
+                 _mm256_maskload_pd(a3 + t4, mask));
+          _mm256_storeu_pd(S + r * ld + q, sum4(s0, s1, s2, s3));
+          if (two) _mm256_storeu_pd(S + (r + 1) * ld + q, sum4(t0, t1, t2, t3));
+        } else {
+          __m256d s0 = zero, s1 = zero, t0 = zero, t1 = zero;
+          auto step = [&](__m256d b0, __m256d b1, __m256d c0, __m256d c1) {
+            s0 = _mm256_fmadd_pd(c0, b0, s0);
+            s1 = _mm256_fmadd_pd(c1, b0, s1);
+            t0 = _mm256_fmadd_pd(c0, b1, t0);
+            t1 = _mm256_fmadd_pd(c1, b1, t1);
+          };
+          for (Eigen::Index i = 0; i < t4; i += 4)
+            step(ld_w(v0, i), ld_w(v1, i), _mm256_loadu_pd(a0 + i), _mm256_loadu_pd(a1 + i));
+          if (tail)
+            step(ld_wm(v0, t4, mask), ld_wm(v1, t4, mask), _mm256_maskload_pd(a0 + t4, mask),
+                 _mm256_maskload_pd(a1 + t4, mask));
+          const __m256d d = sum4(s0, s1, t0, t1);  // (q, r), (q + 1, r), (q, r + 1), (q + 1, r + 1)
+          _mm_storeu_pd(S + r * ld + q, _mm256_castpd256_pd128(d));
+          if (two) _mm_storeu_pd(S + (r + 1) * ld + q, _mm256_extractf128_pd(d, 1));
+        }
+      }
+    }
+    // the right-hand side, four vectors b_r against h at a time
+    alignas(32) double d[4] = {0.0, 0.0, 0.0, 0.0};
+    const Eigen::Index l4 = len & ~Eigen::Index(3);
+    const bool ltail = l4 < len;
+    const __m256i lmask = tail_mask(len - l4);
+    for (Eigen::Index r = 0; r < kr; r += 4) {
+      if (h != nullptr) {
+        const double* x[4];
+        for (int c = 0; c < 4; ++c) x[c] = row(r + c < kr ? r + c : r);
+        __m256d s[4] = {zero, zero, zero, zero};
         for (Eigen::Index i = 0; i < l4; i += 4) {
-          const Pk b = load_w(h, i);
-          s0 += Mp(a0 + i) * b;
-          s1 += Mp(a1 + i) * b;
-          s2 += Mp(a2 + i) * b;
-          s3 += Mp(a3 + i) * b;
+          const __m256d hv = ld_w(h, i);
+          for (int c = 0; c < 4; ++c) s[c] = _mm256_fmadd_pd(_mm256_loadu_pd(x[c] + i), hv, s[c]);
         }
-        d[0] = s0.sum();
-        d[1] = s1.sum();
-        d[2] = s2.sum();
-        d[3] = s3.sum();
-        const Scalar* ac[4] = {a0, a1, a2, a3};
-        for (Eigen::Index i = l4; i < len; ++i) {
-          const Scalar b = at_w(h, i);
-          for (int c = 0; c < 4; ++c) d[c] += ac[c][i] * b;
+        if (ltail) {
+          const __m256d hv = ld_wm(h, l4, lmask);
+          for (int c = 0; c < 4; ++c) s[c] = _mm256_fmadd_pd(_mm256_maskload_pd(x[c] + l4, lmask), hv, s[c]);
         }
+        _mm256_store_pd(d, sum4(s[0], s[1], s[2], s[3]));
       }
       for (Eigen::Index c = 0; c < 4 && r + c < kr; ++c) r_(r + c) = sign * d[c] - bw_(r + c);
     }
   }
+#endif
 
   /// gram over the columns of V_ (the first len entries; v_ is the right-hand side's vector).
   void gram_lower(Eigen::Index kr, Eigen::Index len) {
     const Scalar* vbase = V_.data();
     const Eigen::Index ld = V_.outerStride();
-    gram<false>(
-        kr, len, [vbase, ld](Eigen::Index q) { return vbase + q * ld; }, nullptr, v_.data(), Scalar(1));
+    gram(
+        kr, len, [vbase, ld](Eigen::Index q) { return vbase + q * ld; }, nullptr, v_.data(), Scalar(1), len);
   }
 
   /// Dense H over the gathered free variables: c = -(g_F + H_FB x_B), e = t_W - A_WB x_B,
