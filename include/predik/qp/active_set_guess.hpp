@@ -406,26 +406,47 @@ class WarmGuess {
       gram(kr, n, row, dm_.data(), g0 ? nullptr : p.g.data(), Scalar(-1), kr > 1 ? single_tail(kr, n, row) : n);
     }
     if (!schur(kr)) return false;
-    // t = A_W^T y (in e1_), two rows per pass
-    if (kr == 0) e1_.head(n).setZero();
-    for (Eigen::Index r = 0; r < kr; r += 2) {
-      const auto a0 = p.A.row(wrow_(r)).transpose();
-      if (r + 1 < kr) {
-        const auto a1 = p.A.row(wrow_(r + 1)).transpose();
-        if (r == 0)
-          e1_.head(n) = r_(0) * a0 + r_(1) * a1;
-        else
-          e1_.head(n) += r_(r) * a0 + r_(r + 1) * a1;
-      } else if (r == 0) {
-        e1_.head(n) = r_(0) * a0;
-      } else {
-        e1_.head(n) += r_(r) * a0;
-      }
-    }
-    // x, H x (dx_), w (w_), bounds, maxima, objective: four variables per step
     using Pk = Eigen::Array<Scalar, 4, 1>;
     using Mp = Eigen::Map<const Pk, Eigen::Unaligned>;
     using Mo = Eigen::Map<Pk, Eigen::Unaligned>;
+    // t = A_W^T y (in e1_), four rows per pass over the rows in place (two for the last one or two)
+    {
+      Scalar* const t = e1_.data();
+      const Scalar* const abase = p.A.data();
+      const Eigen::Index as = p.A.outerStride(), n4 = n & ~Eigen::Index(3);
+      if (kr == 0) e1_.head(n).setZero();
+      for (Eigen::Index r = 0; r < kr; r += 4) {
+        const Scalar* a[4];
+        Scalar y[4];
+        for (Eigen::Index c = 0; c < 4; ++c) {  // (a block's rows past the last: the first, times 0)
+          a[c] = abase + Eigen::Index(wrow_(r + c < kr ? r + c : r)) * as;
+          y[c] = r + c < kr ? Scalar(r_(r + c)) : Scalar(0);
+        }
+        const bool first = r == 0;
+        if (r + 2 < kr) {
+          for (Eigen::Index i = 0; i < n4; i += 4) {
+            Pk v = (y[0] * Mp(a[0] + i) + y[1] * Mp(a[1] + i)) + (y[2] * Mp(a[2] + i) + y[3] * Mp(a[3] + i));
+            if (!first) v += Mp(t + i);
+            Mo(t + i) = v;
+          }
+          for (Eigen::Index i = n4; i < n; ++i) {
+            const Scalar v = (y[0] * a[0][i] + y[1] * a[1][i]) + (y[2] * a[2][i] + y[3] * a[3][i]);
+            t[i] = first ? v : t[i] + v;
+          }
+        } else {
+          for (Eigen::Index i = 0; i < n4; i += 4) {
+            Pk v = y[0] * Mp(a[0] + i) + y[1] * Mp(a[1] + i);
+            if (!first) v += Mp(t + i);
+            Mo(t + i) = v;
+          }
+          for (Eigen::Index i = n4; i < n; ++i) {
+            const Scalar v = y[0] * a[0][i] + y[1] * a[1][i];
+            t[i] = first ? v : t[i] + v;
+          }
+        }
+      }
+    }
+    // x, H x (dx_), w (w_), bounds, maxima, objective: four variables per step
     const Scalar* pg = p.g.data();
     const Scalar* pl = p.lb.data();
     const Scalar* pu = p.ub.data();
@@ -533,10 +554,14 @@ class WarmGuess {
     using std::abs;
     const Eigen::Index n = n_, m = m_;
     const Eigen::Index nl = live_rows(p.lA, p.uA, live_);
-    if (nl == m)
-      ax_.head(m).noalias() = p.A * x_.head(n);
-    else
-      for (Eigen::Index t = 0; t < nl; ++t) ax_(live_(t)) = p.A.row(live_(t)).dot(x_.head(n));
+    if constexpr (kRowMajorA) {
+      row_dots(p, nl);
+    } else {
+      if (nl == m)
+        ax_.head(m).noalias() = p.A * x_.head(n);
+      else
+        for (Eigen::Index t = 0; t < nl; ++t) ax_(live_(t)) = p.A.row(live_(t)).dot(x_.head(n));
+    }
     Eigen::Index r = 0;
     for (Eigen::Index t = 0; t < nl; ++t) {
       const Eigen::Index j = live_(t);
@@ -550,6 +575,46 @@ class WarmGuess {
       if (ax - p.lA(j) < -feas_tol(p.lA(j)) || p.uA(j) - ax < -feas_tol(p.uA(j))) return false;
     }
     return true;
+  }
+
+  /// ax_(j) = a_j . x_ for the nl rows j in live_ (row-major A: each row in place), four rows at a time
+  /// in vector accumulators (two for the last one or two).
+  void row_dots(const Problem& p, Eigen::Index nl) {
+    using Pk = Eigen::Array<Scalar, 4, 1>;
+    using Mp = Eigen::Map<const Pk, Eigen::Unaligned>;
+    const Eigen::Index n = n_, n4 = n & ~Eigen::Index(3);
+    const Scalar* const abase = p.A.data();
+    const Scalar* const x = x_.data();
+    const Eigen::Index as = p.A.outerStride();
+    for (Eigen::Index t = 0; t < nl; t += 4) {
+      const Scalar* a[4];
+      for (Eigen::Index c = 0; c < 4; ++c) a[c] = abase + Eigen::Index(live_(t + c < nl ? t + c : t)) * as;
+      Pk s0 = Pk::Zero(), s1 = Pk::Zero(), s2 = Pk::Zero(), s3 = Pk::Zero();
+      Scalar d[4];
+      if (t + 2 < nl) {
+        for (Eigen::Index i = 0; i < n4; i += 4) {
+          const Pk xv = Mp(x + i);
+          s0 += Mp(a[0] + i) * xv;
+          s1 += Mp(a[1] + i) * xv;
+          s2 += Mp(a[2] + i) * xv;
+          s3 += Mp(a[3] + i) * xv;
+        }
+        d[2] = s2.sum();
+        d[3] = s3.sum();
+      } else {  // the last one or two rows
+        for (Eigen::Index i = 0; i < n4; i += 4) {
+          const Pk xv = Mp(x + i);
+          s0 += Mp(a[0] + i) * xv;
+          s1 += Mp(a[1] + i) * xv;
+        }
+        d[2] = d[3] = Scalar(0);
+      }
+      d[0] = s0.sum();
+      d[1] = s1.sum();
+      for (Eigen::Index i = n4; i < n; ++i)
+        for (int c = 0; c < 4; ++c) d[c] += a[c][i] * x[i];
+      for (Eigen::Index c = 0; c < 4 && t + c < nl; ++c) ax_(live_(t + c)) = d[c];
+    }
   }
 
   /// The rows' part of the result: the multipliers and sides of the kr rows of W, zero elsewhere.
