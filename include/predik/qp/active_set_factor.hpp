@@ -54,6 +54,20 @@ struct HessianFactor {
     const Eigen::Index nh = H.rows();
     if (!valid || n != nh || declared != declared_diagonal) return false;
     if (declared_diagonal) {
+      if constexpr (std::is_floating_point_v<Scalar> && sizeof(Scalar) == sizeof(std::uint64_t)) {
+        // bitwise, as the dense test (memcmp), against the contiguous copy hd: the xor of the bit patterns
+        // or-ed together, without a branch per entry
+        const Scalar* const h = H.data();
+        const Eigen::Index step = H.outerStride() + 1;
+        std::uint64_t diff = 0;
+        for (Eigen::Index i = 0; i < nh; ++i) {
+          std::uint64_t a, b;
+          std::memcpy(&a, hd.data() + i, sizeof a);
+          std::memcpy(&b, h + i * step, sizeof b);
+          diff |= a ^ b;
+        }
+        return diff == 0;
+      }
       bool eq = true;  // against the contiguous copy hd, without a branch per entry
       for (Eigen::Index i = 0; i < nh; ++i) eq &= hd(i) == H(i, i);
       return eq;
