@@ -344,12 +344,65 @@ class WarmGuess {
     return any;
   }
 
+  /// e1_ = A_W^T y over the kr rows of W with the multipliers r_.
+  void aty(const Problem& p, Eigen::Index kr) {
+    const Eigen::Index n = n_;
+    if constexpr (!kRowMajorA) {
+      e1_.head(n).setZero();
+      for (Eigen::Index r = 0; r < kr; ++r) e1_.head(n) += r_(r) * p.A.row(wrow_(r)).transpose();
+    } else {
+      aty_rows(p, kr);
+    }
+  }
+
+  /// aty for a row-major A: four rows per pass over the rows in place (two for the last one or two),
+  /// in vector accumulators.
+  void aty_rows(const Problem& p, Eigen::Index kr) {
+    const Eigen::Index n = n_;
+    using Pk = Eigen::Array<Scalar, 4, 1>;
+    using Mp = Eigen::Map<const Pk, Eigen::Unaligned>;
+    using Mo = Eigen::Map<Pk, Eigen::Unaligned>;
+    Scalar* const t = e1_.data();
+    const Scalar* const abase = p.A.data();
+    const Eigen::Index as = p.A.outerStride(), n4 = n & ~Eigen::Index(3);
+    if (kr == 0) e1_.head(n).setZero();
+    for (Eigen::Index r = 0; r < kr; r += 4) {
+      const Scalar* a[4];
+      Scalar y[4];
+      for (Eigen::Index c = 0; c < 4; ++c) {  // (a block's rows past the last: the first, times 0)
+        a[c] = abase + Eigen::Index(wrow_(r + c < kr ? r + c : r)) * as;
+        y[c] = r + c < kr ? Scalar(r_(r + c)) : Scalar(0);
+      }
+      const bool first = r == 0;
+      if (r + 2 < kr) {
+        for (Eigen::Index i = 0; i < n4; i += 4) {
+          Pk v = (y[0] * Mp(a[0] + i) + y[1] * Mp(a[1] + i)) + (y[2] * Mp(a[2] + i) + y[3] * Mp(a[3] + i));
+          if (!first) v += Mp(t + i);
+          Mo(t + i) = v;
+        }
+        for (Eigen::Index i = n4; i < n; ++i) {
+          const Scalar v = (y[0] * a[0][i] + y[1] * a[1][i]) + (y[2] * a[2][i] + y[3] * a[3][i]);
+          t[i] = first ? v : t[i] + v;
+        }
+      } else {
+        for (Eigen::Index i = 0; i < n4; i += 4) {
+          Pk v = y[0] * Mp(a[0] + i) + y[1] * Mp(a[1] + i);
+          if (!first) v += Mp(t + i);
+          Mo(t + i) = v;
+        }
+        for (Eigen::Index i = n4; i < n; ++i) {
+          const Scalar v = y[0] * a[0][i] + y[1] * a[1][i];
+          t[i] = first ? v : t[i] + v;
+        }
+      }
+    }
+  }
+
   /// w = H x + g + A_W^T y at the last minimizer x_ (in w_; A_W^T y in e1_, H x in dx_), with y
   /// the multipliers r_ of the kr rows of W.
   void stationarity(const Problem& p, const HessianFactor<Scalar, N>& hf, Eigen::Index kr) {
     const Eigen::Index n = n_;
-    e1_.head(n).setZero();  // A_W^T y over the kr rows of W
-    for (Eigen::Index r = 0; r < kr; ++r) e1_.head(n) += r_(r) * p.A.row(wrow_(r)).transpose();
+    aty(p, kr);
     if (hf.diag)
       dx_.head(n) = p.H.diagonal().cwiseProduct(x_.head(n));
     else
@@ -409,43 +462,7 @@ class WarmGuess {
     using Pk = Eigen::Array<Scalar, 4, 1>;
     using Mp = Eigen::Map<const Pk, Eigen::Unaligned>;
     using Mo = Eigen::Map<Pk, Eigen::Unaligned>;
-    // t = A_W^T y (in e1_), four rows per pass over the rows in place (two for the last one or two)
-    {
-      Scalar* const t = e1_.data();
-      const Scalar* const abase = p.A.data();
-      const Eigen::Index as = p.A.outerStride(), n4 = n & ~Eigen::Index(3);
-      if (kr == 0) e1_.head(n).setZero();
-      for (Eigen::Index r = 0; r < kr; r += 4) {
-        const Scalar* a[4];
-        Scalar y[4];
-        for (Eigen::Index c = 0; c < 4; ++c) {  // (a block's rows past the last: the first, times 0)
-          a[c] = abase + Eigen::Index(wrow_(r + c < kr ? r + c : r)) * as;
-          y[c] = r + c < kr ? Scalar(r_(r + c)) : Scalar(0);
-        }
-        const bool first = r == 0;
-        if (r + 2 < kr) {
-          for (Eigen::Index i = 0; i < n4; i += 4) {
-            Pk v = (y[0] * Mp(a[0] + i) + y[1] * Mp(a[1] + i)) + (y[2] * Mp(a[2] + i) + y[3] * Mp(a[3] + i));
-            if (!first) v += Mp(t + i);
-            Mo(t + i) = v;
-          }
-          for (Eigen::Index i = n4; i < n; ++i) {
-            const Scalar v = (y[0] * a[0][i] + y[1] * a[1][i]) + (y[2] * a[2][i] + y[3] * a[3][i]);
-            t[i] = first ? v : t[i] + v;
-          }
-        } else {
-          for (Eigen::Index i = 0; i < n4; i += 4) {
-            Pk v = y[0] * Mp(a[0] + i) + y[1] * Mp(a[1] + i);
-            if (!first) v += Mp(t + i);
-            Mo(t + i) = v;
-          }
-          for (Eigen::Index i = n4; i < n; ++i) {
-            const Scalar v = y[0] * a[0][i] + y[1] * a[1][i];
-            t[i] = first ? v : t[i] + v;
-          }
-        }
-      }
-    }
+    aty(p, kr);  // t = A_W^T y (in e1_)
     // x, H x (dx_), w (w_), bounds, maxima, objective: four variables per step
     const Scalar* pg = p.g.data();
     const Scalar* pl = p.lb.data();
