@@ -734,7 +734,9 @@ class WarmGuess {
     // past the last repeat a_r
     using Pk = Eigen::Array<Scalar, 4, 1>;
     using Mp = Eigen::Map<const Pk, Eigen::Unaligned>;
-    auto wt = [w](const Scalar* v, Eigen::Index i) -> Pk { return w != nullptr ? Pk(Mp(v + i) * Mp(w + i)) : Pk(Mp(v + i)); };
+    auto wt = [w](const Scalar* v, Eigen::Index i) -> Pk {
+      return w != nullptr ? Pk(Mp(v + i) * Mp(w + i)) : Pk(Mp(v + i));
+    };
     auto wt1 = [w](const Scalar* v, Eigen::Index i) { return w != nullptr ? v[i] * w[i] : v[i]; };
     for (Eigen::Index r = 0; r < kr; r += 2) {
       const bool two = r + 1 < kr;
@@ -786,8 +788,8 @@ class WarmGuess {
   }
 
   /// gram for double with AVX2 and FMA: blocks of four (or, for the last two, two) vectors a_q against
-  /// two a_r (weighted by w when kWeighted), the entries past the last whole packet as one masked packet, the four (two) sums of a
-  /// column of the block reduced together and stored as one packet into S_'s column r (contiguous).
+  /// two a_r (weighted by w when kWeighted), the entries past the last whole packet as one masked packet, the four
+  /// (two) sums of a column of the block reduced together and stored as one packet into S_'s column r (contiguous).
   template <bool kWeighted, class RowFn>
   void gram_avx2(Eigen::Index kr, Eigen::Index len, RowFn row, const double* w, const double* h, double sign,
                  Eigen::Index pair_len) {
@@ -797,13 +799,13 @@ class WarmGuess {
     const __m256i lanes = _mm256_setr_epi64x(0, 1, 2, 3);
     auto tail_mask = [&lanes](Eigen::Index rem) { return _mm256_cmpgt_epi64(_mm256_set1_epi64x(rem), lanes); };
     // the weighted b = a w, loaded whole or masked
-    auto ld_w = [w](const double* v, Eigen::Index i) {
+    auto ld_w = [=](const double* v, Eigen::Index i) {
       if constexpr (kWeighted)
         return _mm256_mul_pd(_mm256_loadu_pd(v + i), _mm256_loadu_pd(w + i));
       else
         return _mm256_loadu_pd(v + i);
     };
-    auto ld_wm = [w](const double* v, Eigen::Index i, __m256i m) {
+    auto ld_wm = [=](const double* v, Eigen::Index i, __m256i m) {
       if constexpr (kWeighted)
         return _mm256_mul_pd(_mm256_maskload_pd(v + i, m), _mm256_maskload_pd(w + i, m));
       else
