@@ -27,6 +27,14 @@ test('qp_guess', test_qp_guess, suite: 'qp', timeout: 300)
 test_qp_warm_diagonal = executable('test_qp_warm_diagonal', 'test_qp_warm_diagonal.cpp',
   link_with: test_main, dependencies: [test_deps, predik_lib_dep], cpp_args: test_args)
 test('qp_warm_diagonal', test_qp_warm_diagonal, suite: 'qp')
+# and once more with AVX2 and FMA when the build machine runs them: the guess's vector kernels
+# (active_set_guess.hpp); header-only, so that the solver is compiled with these flags too
+qp_avx2_check = cpp.run('int main() { __builtin_cpu_init(); return __builtin_cpu_supports("avx2") && __builtin_cpu_supports("fma") ? 0 : 1; }',
+  name: 'build machine runs AVX2 and FMA code')
+if qp_avx2_check.compiled() and qp_avx2_check.returncode() == 0 and cpp.has_multi_arguments('-mavx2', '-mfma')
+  test('qp_warm_diagonal_avx2', executable('test_qp_warm_diagonal_avx2', 'test_qp_warm_diagonal.cpp',
+    link_with: test_main, dependencies: test_deps, cpp_args: test_args + ['-mavx2', '-mfma']), suite: 'qp')
+endif
 
 if nlopt_dep.found()
   test_qp = executable('test_qp', 'test_qp_random.cpp', 'test_qp_invalid.cpp', 'test_qp_reference.cpp',
