@@ -221,9 +221,13 @@ TEST_CASE("a badly scaled QP (P = diag(1e19, 1e-19)) is equilibrated and solved 
     REQUIRE(s.solve(f.problem, r) == QpStatus::optimal);
     CHECK(s.info().equilibrated);
     CHECK(objective_matches(r.objective, -1.0, 1e-9));
-    // the optimum: y = 1 + 1e-19 x_1 (row multiplier, lower side), x_0 = (y - 1) / 1e19 ~ -1e-38, x_1 = -1 - x_0
+    // the optimum: y = 1 + 1e-19 x_1 (row multiplier, lower side), x_0 = (y - 1) / 1e19 ~ -1e-38, x_1 = -1 - x_0.
+    // x_0 is checked in the metric of H (the equilibrated variables D^-1 x, D = diag(H)^-1/2), relative to
+    // the size of the solution there: -1e-38 is 1e-19 of it, below rounding, so its digits depend on the
+    // instructions (with FMA contraction x_0 comes out 5.8e-36) and no backward-stable method fixes them
+    const double xs_norm = std::hypot(r.x(0) * std::sqrt(1e19), r.x(1) * std::sqrt(1e-19));
     CHECK(std::abs(r.x(1) + 1.0) <= 1e-12);
-    CHECK(std::abs(r.x(0) + 1e-38) <= 1e-45);
+    CHECK(std::abs(r.x(0) + 1e-38) * std::sqrt(1e19) <= 1e-12 * xs_norm);
     CHECK(predik::test::kkt_residuals(f.problem, r).max() <= 1e-9);
   }
 }
