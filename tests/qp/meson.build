@@ -24,8 +24,10 @@ test_qp_guess = executable('test_qp_guess', 'test_qp_warm_guess.cpp', 'test_qp_c
   link_with: [test_main, test_solvers], dependencies: [test_deps, predik_lib_dep], cpp_args: nomalloc_args)
 test('qp_guess', test_qp_guess, suite: 'qp', timeout: 300)
 # the warm guess's diagonal-H path: every remainder of the vector width, huge finite bounds
+# PREDIK_EXPECT_QP_AVX2: the kernel path the build must take (the default flags' AVX2 and FMA), checked by the test
+qp_default_avx2 = cpp.get_define('__AVX2__', args: get_option('cpp_args')) != '' and cpp.get_define('__FMA__', args: get_option('cpp_args')) != '' ? '1' : '0'
 test_qp_warm_diagonal = executable('test_qp_warm_diagonal', 'test_qp_warm_diagonal.cpp',
-  link_with: test_main, dependencies: [test_deps, predik_lib_dep], cpp_args: test_args)
+  link_with: test_main, dependencies: [test_deps, predik_lib_dep], cpp_args: test_args + ['-DPREDIK_EXPECT_QP_AVX2=' + qp_default_avx2])
 test('qp_warm_diagonal', test_qp_warm_diagonal, suite: 'qp')
 # and once more with AVX2 and FMA when the build machine runs them: the guess's vector kernels
 # (active_set_guess.hpp); header-only, so that the solver is compiled with these flags too
@@ -33,7 +35,7 @@ qp_avx2_check = cpp.run('int main() { __builtin_cpu_init(); return __builtin_cpu
   name: 'build machine runs AVX2 and FMA code')
 if qp_avx2_check.compiled() and qp_avx2_check.returncode() == 0 and cpp.has_multi_arguments('-mavx2', '-mfma')
   test('qp_warm_diagonal_avx2', executable('test_qp_warm_diagonal_avx2', 'test_qp_warm_diagonal.cpp',
-    link_with: test_main, dependencies: test_deps, cpp_args: test_args + ['-mavx2', '-mfma']), suite: 'qp')
+    link_with: test_main, dependencies: test_deps, cpp_args: test_args + ['-mavx2', '-mfma', '-DPREDIK_EXPECT_QP_AVX2=1']), suite: 'qp')
 endif
 
 if nlopt_dep.found()

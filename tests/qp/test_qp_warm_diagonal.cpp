@@ -19,6 +19,12 @@ using predik::QpProblem;
 using predik::QpResult;
 using predik::QpStatus;
 
+#ifdef PREDIK_EXPECT_QP_AVX2
+TEST_CASE("warm guess: the build has the kernels it was built for (AVX2 + FMA or portable)") {
+  CHECK(PREDIK_QP_AVX2 == PREDIK_EXPECT_QP_AVX2);
+}
+#endif
+
 namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
