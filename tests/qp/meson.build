@@ -6,12 +6,21 @@ qp_json_dep = dependency('nlohmann_json')
 nomalloc_args = test_args + ['-DEIGEN_RUNTIME_NO_MALLOC']
 # -O1 in the optimized pass, as the IK tests (tests/ik/meson.build): the fixed sizes take twice as long
 # at -O2; the solver at -O2 is tested through libpredik (the CLI's and the Python package's tests).
-test_solvers = static_library('test_solvers', 'test_solvers_dynamic.cpp',
-  'test_solvers_13_6.cpp', 'test_solvers_12_6.cpp', 'test_solvers_6_1.cpp', 'test_solvers_12_192.cpp',
-  'test_solvers_60_240.cpp', 'test_solvers_60_144.cpp', 'test_solvers_12_96.cpp', 'test_solvers_60_192.cpp',
-  'test_solvers_60_48.cpp', 'test_solvers_17_11.cpp',
+test_solvers_light = static_library('test_solvers', 'test_solvers_13_6.cpp', 'test_solvers_12_6.cpp',
+  'test_solvers_6_1.cpp', 'test_solvers_12_192.cpp', 'test_solvers_12_96.cpp', 'test_solvers_60_48.cpp',
+  'test_solvers_17_11.cpp',
   override_options: get_option('b_sanitize') == 'none' ? ['optimization=1'] : [],
   dependencies: test_deps, cpp_args: nomalloc_args)
+# The sizes the IK tests solve most of their QPs with, at -O1 in the sanitizer pass too: there they take
+# about 90 % of the run time of ik_static_limits, ik_static, ik_jerk and qp_guess, which run 2.5-3.5x
+# faster (36 s against 101 s in all) for 7 s more compile time per file. Linked before the others: a
+# function that both hold out of line (Eigen's) is taken from the first library that defines it, and the
+# -O0 copies made the -O1 solver as slow as before.
+test_solvers_hot = static_library('test_solvers_hot', 'test_solvers_dynamic.cpp', 'test_solvers_60_240.cpp',
+  'test_solvers_60_144.cpp', 'test_solvers_60_192.cpp',
+  override_options: ['optimization=1'],
+  dependencies: test_deps, cpp_args: nomalloc_args)
+test_solvers = [test_solvers_hot, test_solvers_light]
 
 test_qp_nomalloc = executable('test_qp_nomalloc', 'test_qp_nomalloc.cpp',
   link_with: [test_main, test_solvers], dependencies: test_deps, cpp_args: nomalloc_args)
@@ -70,8 +79,12 @@ if get_option('cli')
     should_fail: true, suite: 'qp')
 endif
 
-# IK-shaped families at n = 30..240: many active bounds, dependent equalities, infeasible boxes
+# IK-shaped families at n = 30..240: many active bounds, dependent equalities, infeasible boxes.
+# At -O1 in an unoptimized build (the sanitizer pass), as libpredik's solver that it calls: the functions
+# that both hold out of line (Eigen's) are linked from the program's own file, and at -O0 they made the
+# optimized solver run 3x slower (30 s against 10 s under ASan + UBSan, for 2 s more compile time).
 test_qp_ik_families = executable('test_qp_ik_families', 'test_qp_ik_families.cpp',
+  override_options: get_option('optimization') == '0' ? ['optimization=1'] : [],
   link_with: test_main, dependencies: [test_deps, predik_lib_dep], cpp_args: test_args)
 test('qp_ik_families', test_qp_ik_families, suite: 'qp', timeout: 300)
 
