@@ -3,9 +3,14 @@ ceres_inc = declare_dependency(include_directories: include_directories('/usr/in
 test_main = static_library('test_main', 'main.cpp', dependencies: doctest_dep)
 test_deps = [predik_dep, doctest_dep]
 test_args = ['-DPREDIK_SOURCE_DIR="' + meson.project_source_root() + '"']
+# The test programs build at -O1 in an optimized build: 12-20 % less compile time than -O2 (g++), and they
+# still run in seconds. The library code at -O2 is what libpredik, the CLI, the Python package and the
+# examples hold, and their tests run it. The sanitizer pass (-O0) keeps its level, except where a
+# fragment says otherwise (tests/qp/meson.build).
+test_build = get_option('b_sanitize') == 'none' ? ['optimization=1'] : []
 
 # One fragment per layer; each defines its own test executables.
-test('umbrella', executable('test_umbrella', 'test_umbrella.cpp', link_with: test_main, dependencies: test_deps, cpp_args: test_args))
+test('umbrella', executable('test_umbrella', 'test_umbrella.cpp', override_options: test_build, link_with: test_main, dependencies: test_deps, cpp_args: test_args))
 
 # the C++ files stay formatted as .clang-format says (scripts/test.sh installs clang-format)
 if find_program('clang-format', required: false).found()

@@ -2,7 +2,7 @@
 # The PredictiveIK TUs build with -O1: half the compile time of -O2 (about 35 s instead of 72 s of CPU
 # for test_ik.cpp), and the suites still run in about a second.
 # -O1 in the optimized pass; the sanitizer pass compiles at -O0 (a third of the compile time of -O1)
-ik_fast_build = get_option('b_sanitize') == 'none' ? ['optimization=1'] : []
+ik_fast_build = test_build  # tests/meson.build
 # The IK types that several test programs build (ik_test_types.hpp, ik_static_common.hpp), compiled once,
 # one type per file, with Eigen's malloc check as every test file of tests/ik (nomalloc_args, tests/qp)
 ik_test_types = static_library('ik_test_types', 'ik_types_euler.cpp', 'ik_types_explicit.cpp',

@@ -1,18 +1,18 @@
 # tests of the io layer: BVH motion capture files
 test_bvh = executable('test_bvh', 'test_bvh.cpp',
-  link_with: test_main, dependencies: test_deps, cpp_args: test_args)
+  override_options: test_build, link_with: test_main, dependencies: test_deps, cpp_args: test_args)
 test('bvh', test_bvh, suite: 'io')
 
 # the synthetic upper-body motion-capture clip (include/predik/retarget/human_clip.hpp)
 test_human_clip = executable('test_human_clip', 'test_human_clip.cpp',
-  link_with: test_main, dependencies: test_deps, cpp_args: test_args)
+  override_options: test_build, link_with: test_main, dependencies: test_deps, cpp_args: test_args)
 test('human_clip', test_human_clip, suite: 'io')
 
 # the human-to-robot map (needs urdfdom for the robots, nlohmann-json for the map files);
 # this and the failed-step test link the compiled part (predik/config.hpp)
 if urdfdom_dep.found()
   test_bvh_map = executable('test_bvh_map', 'test_bvh_map.cpp',
-    link_with: test_main, dependencies: [test_deps, predik_lib_dep, dependency('nlohmann_json')], cpp_args: test_args)
+    override_options: test_build, link_with: test_main, dependencies: [test_deps, predik_lib_dep, dependency('nlohmann_json')], cpp_args: test_args)
   test('bvh_map', test_bvh_map, suite: 'io')
 endif
 
@@ -37,6 +37,6 @@ endif
 # retargeting with failing IK steps: braking within the limits, listed failures, replayable QP files
 if urdfdom_dep.found()
   test_retarget_failures = executable('test_retarget_failures', 'test_retarget_failures.cpp',
-    link_with: test_main, dependencies: [test_deps, predik_lib_dep, dependency('nlohmann_json')], cpp_args: test_args)
+    override_options: test_build, link_with: test_main, dependencies: [test_deps, predik_lib_dep, dependency('nlohmann_json')], cpp_args: test_args)
   test('retarget_failures', test_retarget_failures, suite: 'io', timeout: 300)
 endif

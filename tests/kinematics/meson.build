@@ -3,7 +3,7 @@
 # about a fifth faster than -O2 while the suites still run in seconds. The heavy
 # files are split (one test case family per file) so that none takes long.
 # -O1 in the optimized pass; the sanitizer pass compiles at -O0 (a third of the compile time of -O1)
-kinematics_build = get_option('b_sanitize') == 'none' ? ['optimization=1'] : []
+kinematics_build = test_build  # tests/meson.build
 kinematics_tests = {
   'kinematics_spatial_cmtm': ['test_spatial_cmtm.cpp', 'test_spatial_algebra.cpp'],
   'kinematics_jacobians_chain': ['test_jacobians_chain.cpp', 'test_jacobians_chain_closed_form.cpp'],

@@ -9,7 +9,7 @@ nomalloc_args = test_args + ['-DEIGEN_RUNTIME_NO_MALLOC']
 test_solvers_light = static_library('test_solvers', 'test_solvers_13_6.cpp', 'test_solvers_12_6.cpp',
   'test_solvers_6_1.cpp', 'test_solvers_12_192.cpp', 'test_solvers_12_96.cpp', 'test_solvers_60_48.cpp',
   'test_solvers_17_11.cpp',
-  override_options: get_option('b_sanitize') == 'none' ? ['optimization=1'] : [],
+  override_options: test_build,
   dependencies: test_deps, cpp_args: nomalloc_args)
 # The sizes the IK tests solve most of their QPs with, at -O1 in the sanitizer pass too: there they take
 # about 90 % of the run time of ik_static_limits, ik_static, ik_jerk and qp_guess, which run 2.5-3.5x
@@ -23,20 +23,20 @@ test_solvers_hot = static_library('test_solvers_hot', 'test_solvers_dynamic.cpp'
 test_solvers = [test_solvers_hot, test_solvers_light]
 
 test_qp_nomalloc = executable('test_qp_nomalloc', 'test_qp_nomalloc.cpp',
-  link_with: [test_main, test_solvers], dependencies: test_deps, cpp_args: nomalloc_args)
+  override_options: test_build, link_with: [test_main, test_solvers], dependencies: test_deps, cpp_args: nomalloc_args)
 test('qp_nomalloc', test_qp_nomalloc, suite: 'qp')
 
 # the warm-start fast path (guess and verify) against cold solves
 # (the tests that solve with ActiveSetSolver<double> link the compiled part, predik/config.hpp, and
 # the fixed-size solvers of test_solvers)
 test_qp_guess = executable('test_qp_guess', 'test_qp_warm_guess.cpp', 'test_qp_cold_guess.cpp',
-  link_with: [test_main, test_solvers], dependencies: [test_deps, predik_lib_dep], cpp_args: nomalloc_args)
+  override_options: test_build, link_with: [test_main, test_solvers], dependencies: [test_deps, predik_lib_dep], cpp_args: nomalloc_args)
 test('qp_guess', test_qp_guess, suite: 'qp', timeout: 300)
 # the warm guess's diagonal-H path: every remainder of the vector width, huge finite bounds
 # PREDIK_EXPECT_QP_AVX2: the kernel path the build must take (the default flags' AVX2 and FMA), checked by the test
 qp_default_avx2 = cpp.get_define('__AVX2__', args: get_option('cpp_args')) != '' and cpp.get_define('__FMA__', args: get_option('cpp_args')) != '' ? '1' : '0'
 test_qp_warm_diagonal = executable('test_qp_warm_diagonal', 'test_qp_warm_diagonal.cpp',
-  link_with: test_main, dependencies: [test_deps, predik_lib_dep], cpp_args: test_args + ['-DPREDIK_EXPECT_QP_AVX2=' + qp_default_avx2])
+  override_options: test_build, link_with: test_main, dependencies: [test_deps, predik_lib_dep], cpp_args: test_args + ['-DPREDIK_EXPECT_QP_AVX2=' + qp_default_avx2])
 test('qp_warm_diagonal', test_qp_warm_diagonal, suite: 'qp')
 # and once more with AVX2 and FMA when the build machine runs them: the guess's vector kernels
 # (active_set_guess.hpp); header-only, so that the solver is compiled with these flags too
@@ -44,19 +44,19 @@ qp_avx2_check = cpp.run('int main() { __builtin_cpu_init(); return __builtin_cpu
   name: 'build machine runs AVX2 and FMA code')
 if qp_avx2_check.compiled() and qp_avx2_check.returncode() == 0 and cpp.has_multi_arguments('-mavx2', '-mfma')
   test('qp_warm_diagonal_avx2', executable('test_qp_warm_diagonal_avx2', 'test_qp_warm_diagonal.cpp',
-    link_with: test_main, dependencies: test_deps, cpp_args: test_args + ['-mavx2', '-mfma', '-DPREDIK_EXPECT_QP_AVX2=1']), suite: 'qp')
+    override_options: test_build, link_with: test_main, dependencies: test_deps, cpp_args: test_args + ['-mavx2', '-mfma', '-DPREDIK_EXPECT_QP_AVX2=1']), suite: 'qp')
 endif
 
 if nlopt_dep.found()
   test_qp = executable('test_qp', 'test_qp_random.cpp', 'test_qp_invalid.cpp', 'test_qp_reference.cpp',
-    link_with: [test_main, test_solvers], dependencies: test_deps + [predik_lib_dep, qp_json_dep],
+    override_options: test_build, link_with: [test_main, test_solvers], dependencies: test_deps + [predik_lib_dep, qp_json_dep],
     cpp_args: nomalloc_args)
   test('qp', test_qp, suite: 'qp', timeout: 300)
 endif
 
 if get_option('cli')
   # `predik qp` on every Maros-Meszaros file, checked against the known optimum
-  qp_cli_check = executable('qp_cli_check', 'qp_cli_check.cpp', dependencies: [qp_json_dep], cpp_args: test_args)
+  qp_cli_check = executable('qp_cli_check', 'qp_cli_check.cpp', override_options: test_build, dependencies: [qp_json_dep], cpp_args: test_args)
   mm_dir = qp_data_dir
   mm_names = ['DUAL4', 'DUALC1', 'GENHS28', 'HS118', 'HS21', 'HS35', 'HS35MOD', 'HS51', 'HS52', 'HS53',
               'HS76', 'LOTSCHD', 'TAME', 'ZECEVIC2']
@@ -80,11 +80,11 @@ if get_option('cli')
 endif
 
 # IK-shaped families at n = 30..240: many active bounds, dependent equalities, infeasible boxes.
-# At -O1 in an unoptimized build (the sanitizer pass), as libpredik's solver that it calls: the functions
-# that both hold out of line (Eigen's) are linked from the program's own file, and at -O0 they made the
-# optimized solver run 3x slower (30 s against 10 s under ASan + UBSan, for 2 s more compile time).
+# At -O1 in the sanitizer pass too, as libpredik's solver that it calls there: the functions that both
+# hold out of line (Eigen's) are linked from the program's own file, and at -O0 they made the optimized
+# solver run 3x slower (30 s against 10 s under ASan + UBSan, for 2 s more compile time).
 test_qp_ik_families = executable('test_qp_ik_families', 'test_qp_ik_families.cpp',
-  override_options: get_option('optimization') == '0' ? ['optimization=1'] : [],
+  override_options: ['optimization=1'],
   link_with: test_main, dependencies: [test_deps, predik_lib_dep], cpp_args: test_args)
 test('qp_ik_families', test_qp_ik_families, suite: 'qp', timeout: 300)
 
@@ -92,7 +92,7 @@ test('qp_ik_families', test_qp_ik_families, suite: 'qp', timeout: 300)
 # (links the compiled part: the JSON reader is compiled once there; header-only use of io/qp_json.hpp is
 # compiled by the CLI and the Python package)
 test_qp_validate = executable('test_qp_validate', 'test_qp_validate.cpp',
-  link_with: test_main, dependencies: test_deps + [predik_lib_dep, qp_json_dep], cpp_args: test_args)
+  override_options: test_build, link_with: test_main, dependencies: test_deps + [predik_lib_dep, qp_json_dep], cpp_args: test_args)
 test('qp_validate', test_qp_validate, suite: 'qp')
 # `predik qp` says why a problem is refused (one 'predik: error:' line, exit 1), for either solver
 if get_option('cli') and is_variable('check_cli_kinematics')
@@ -117,5 +117,5 @@ endif
 
 # QP sequences dumped from real IK runs (tests/data/qp_sequences/, bench/dump_ik_qps.cpp)
 test_qp_sequences = executable('test_qp_sequences', 'test_qp_sequences.cpp',
-  link_with: test_main, dependencies: test_deps + [predik_lib_dep, qp_json_dep], cpp_args: test_args)
+  override_options: test_build, link_with: test_main, dependencies: test_deps + [predik_lib_dep, qp_json_dep], cpp_args: test_args)
 test('qp_sequences', test_qp_sequences, suite: 'qp', timeout: 300)

@@ -1,12 +1,12 @@
 # tests of the retarget layer (add executables with link_with: test_main, dependencies: test_deps, cpp_args: test_args)
 test_retarget_io = executable('test_retarget_io', 'test_target_io.cpp', 'odr_second_tu.cpp',
-  link_with: test_main, dependencies: test_deps, cpp_args: test_args)
+  override_options: test_build, link_with: test_main, dependencies: test_deps, cpp_args: test_args)
 test('retarget_io', test_retarget_io, suite: 'retarget')
 
 if urdfdom_dep.found()
   # links the compiled part (predik/config.hpp): the tree IK instantiations are not compiled again here
   test_retarget = executable('test_retarget', 'test_retarget.cpp',
-    link_with: test_main, dependencies: [test_deps, predik_lib_dep], cpp_args: test_args)
+    override_options: test_build, link_with: test_main, dependencies: [test_deps, predik_lib_dep], cpp_args: test_args)
   test('retarget', test_retarget, suite: 'retarget', timeout: 600)
 endif
 
@@ -14,7 +14,7 @@ if urdfdom_dep.found()
   test_retarget_nomalloc = executable('test_retarget_nomalloc',
     'test_retarget_nomalloc.cpp', 'test_retarget_nomalloc_run.cpp', 'test_retarget_nomalloc_methods.cpp',
     'test_retarget_nomalloc_newmark.cpp',
-    link_with: [test_main, test_solvers], dependencies: [test_deps, predik_urdf_dep], cpp_args: test_args)
+    override_options: test_build, link_with: [test_main, test_solvers], dependencies: [test_deps, predik_urdf_dep], cpp_args: test_args)
   test('retarget_nomalloc', test_retarget_nomalloc, suite: 'retarget')
 endif
 
@@ -39,7 +39,7 @@ endif
 # hostile input: the readers, the valve demo, the driver and the metrics
 if urdfdom_dep.found()
   test_retarget_hostile = executable('test_retarget_hostile', 'test_hostile_input.cpp',
-    link_with: test_main, dependencies: [test_deps, predik_lib_dep], cpp_args: test_args)
+    override_options: test_build, link_with: test_main, dependencies: [test_deps, predik_lib_dep], cpp_args: test_args)
   test('retarget_hostile', test_retarget_hostile, suite: 'retarget')
 endif
 # each refused before any work, with one 'predik: error:' line naming the option or file (exit 1)
@@ -90,20 +90,20 @@ endif
 # only the joints on the task frames' root paths (or a list) are QP variables
 if urdfdom_dep.found()
   test_retarget_joints = executable('test_retarget_joints', 'test_joint_selection.cpp',
-    link_with: test_main, dependencies: [test_deps, predik_lib_dep], cpp_args: test_args)
+    override_options: test_build, link_with: test_main, dependencies: [test_deps, predik_lib_dep], cpp_args: test_args)
   test('retarget_joints', test_retarget_joints, suite: 'retarget')
 endif
 
 # feasibility of a target motion before solving: reach of each frame's chain, peak speeds against the limits
 if urdfdom_dep.found()
   test_retarget_feasibility = executable('test_retarget_feasibility', 'test_feasibility.cpp',
-    link_with: test_main, dependencies: [test_deps, predik_lib_dep, dependency('nlohmann_json')], cpp_args: test_args)
+    override_options: test_build, link_with: test_main, dependencies: [test_deps, predik_lib_dep, dependency('nlohmann_json')], cpp_args: test_args)
   test('retarget_feasibility', test_retarget_feasibility, suite: 'retarget')
 endif
 
 # the weight sweep (tracking error against smoothness per method and weight)
 if urdfdom_dep.found()
   test_retarget_sweep = executable('test_retarget_sweep', 'test_sweep.cpp',
-    link_with: test_main, dependencies: [test_deps, predik_lib_dep], cpp_args: test_args)
+    override_options: test_build, link_with: test_main, dependencies: [test_deps, predik_lib_dep], cpp_args: test_args)
   test('retarget_sweep', test_retarget_sweep, suite: 'retarget')
 endif
