@@ -15,7 +15,7 @@ test_solvers_light = static_library('test_solvers', 'test_solvers_13_6.cpp', 'te
 # about 90 % of the run time of ik_static_limits, ik_static, ik_jerk and qp_guess, which run 2.5-3.5x
 # faster (37 s against 102 s in all) for 7 s more compile time per file. Linked before the others: a
 # function that both hold out of line (Eigen's) is taken from the first library that defines it, and the
-# -O0 copies made the -O1 solver as slow as before.
+# -O0 copies made the -O1 solver nearly as slow as at -O0.
 test_solvers_hot = static_library('test_solvers_hot', 'test_solvers_dynamic.cpp', 'test_solvers_60_240.cpp',
   'test_solvers_60_144.cpp', 'test_solvers_60_192.cpp',
   override_options: ['optimization=1'],
