@@ -1,49 +1,49 @@
 # tests of the ik layer (trajectory parameterizations, future Jacobians, error dynamics, PredictiveIK)
 # The PredictiveIK TUs build with -O1: half the compile time of -O2 (about 35 s instead of 72 s of CPU
 # for test_ik.cpp), and the suites still run in about a second.
-# -O1 in the optimized pass; the sanitizer pass compiles at -O0 (a third of the compile time of -O1)
-ik_fast_build = test_build  # tests/meson.build
+# -O1 in the optimized pass (test_build, tests/meson.build); the sanitizer pass compiles at -O0 (a third of
+# the compile time of -O1)
 # The IK types that several test programs build (ik_test_types.hpp, ik_static_common.hpp), compiled once,
 # one type per file, with Eigen's malloc check as every test file of tests/ik (nomalloc_args, tests/qp)
 ik_test_types = static_library('ik_test_types', 'ik_types_euler.cpp', 'ik_types_explicit.cpp',
   'ik_types_newmark.cpp', 'ik_types_bspline.cpp', 'ik_types_static_newmark.cpp',
   'ik_types_static_newmark_eliminated.cpp', 'ik_types_static_bspline.cpp',
   'ik_types_static_bspline_eliminated.cpp',
-  override_options: ik_fast_build, dependencies: test_deps, cpp_args: nomalloc_args)
+  override_options: test_build, dependencies: test_deps, cpp_args: nomalloc_args)
 ik_test_libs = [test_main, ik_test_types, test_solvers]
 test('ik_trajectory',
   executable('test_ik_trajectory', 'test_trajectory.cpp',
-    link_with: test_main, dependencies: test_deps, cpp_args: test_args),
+    override_options: test_build, link_with: test_main, dependencies: test_deps, cpp_args: test_args),
   suite: 'ik')
 # links the compiled part (predik/config.hpp), which holds the planar experiment's IK
 test('ik_planar4',
   executable('test_ik_planar4', 'test_planar4.cpp',
-    link_with: test_main, dependencies: [test_deps, predik_lib_dep], cpp_args: test_args),
+    override_options: test_build, link_with: test_main, dependencies: [test_deps, predik_lib_dep], cpp_args: test_args),
   suite: 'ik', timeout: 300)
 ik_json_dep = dependency('nlohmann_json')
 test('ik_predictive',
   executable('test_ik_predictive', 'test_ik.cpp',
-    override_options: ik_fast_build,
+    override_options: test_build,
     link_with: ik_test_libs, dependencies: test_deps, cpp_args: nomalloc_args),
   suite: 'ik', timeout: 300)
 test('ik_failures',
   executable('test_ik_failures', 'test_ik_failures.cpp',
-    override_options: ik_fast_build,
+    override_options: test_build,
     link_with: ik_test_libs, dependencies: test_deps + [ik_json_dep], cpp_args: nomalloc_args),
   suite: 'ik', timeout: 300)
 test('ik_mock_model',
   executable('test_ik_mock_model', 'test_ik_mock.cpp',
-    override_options: ik_fast_build,
+    override_options: test_build,
     link_with: ik_test_libs, dependencies: test_deps, cpp_args: nomalloc_args),
   suite: 'ik', timeout: 300)
 test('ik_elimination',
   executable('test_ik_elimination', 'test_ik_elimination.cpp',
-    override_options: ik_fast_build,
+    override_options: test_build,
     link_with: ik_test_libs, dependencies: test_deps, cpp_args: nomalloc_args),
   suite: 'ik', timeout: 300)
 test('ik_noalloc',
   executable('test_ik_noalloc', 'test_ik_noalloc.cpp',
-    override_options: ik_fast_build,
+    override_options: test_build,
     link_with: ik_test_libs, dependencies: test_deps, cpp_args: nomalloc_args),
   suite: 'ik', timeout: 300)
 # the static path: each IK type compiled in one file only (ik_static_common.hpp), the one-step maps together;
@@ -51,7 +51,7 @@ test('ik_noalloc',
 test('ik_static',
   executable('test_ik_static', 'test_ik_static.cpp', 'test_ik_static_equal.cpp', 'test_ik_static_tasks.cpp', 'test_ik_static_posture.cpp',
     'test_ik_static_one_step.cpp', 'test_ik_static_bspline.cpp', 'alloc_counter.cpp',
-    override_options: ik_fast_build,
+    override_options: test_build,
     link_with: ik_test_libs, dependencies: test_deps, cpp_args: nomalloc_args),
   suite: 'ik', timeout: 300)
 # its own executable: it counts the program's allocations (alloc_counter.cpp replaces the global operator new);
@@ -62,12 +62,12 @@ test('ik_static_limits',
     'test_ik_static_limits_bspline_jerk.cpp', 'test_ik_static_limits_bspline_position.cpp',
     'test_ik_static_limits_newmark.cpp', 'test_ik_static_limits_newmark_eliminated.cpp',
     'test_ik_static_limits_refused.cpp',
-    override_options: ik_fast_build,
+    override_options: test_build,
     link_with: ik_test_libs, dependencies: test_deps, cpp_args: nomalloc_args),
   suite: 'ik', timeout: 300)
 test('ik_jerk',
   executable('test_ik_jerk', 'test_ik_jerk.cpp',
-    override_options: ik_fast_build,
+    override_options: test_build,
     link_with: ik_test_libs, dependencies: test_deps, cpp_args: nomalloc_args),
   suite: 'ik', timeout: 300)
 

@@ -2,8 +2,8 @@
 # They build at -O1: the Jet instantiations are what costs, and -O1 compiles them
 # about a fifth faster than -O2 while the suites still run in seconds. The heavy
 # files are split (one test case family per file) so that none takes long.
-# -O1 in the optimized pass; the sanitizer pass compiles at -O0 (a third of the compile time of -O1)
-kinematics_build = test_build  # tests/meson.build
+# -O1 in the optimized pass (test_build, tests/meson.build); the sanitizer pass compiles at -O0 (a third of
+# the compile time of -O1)
 kinematics_tests = {
   'kinematics_spatial_cmtm': ['test_spatial_cmtm.cpp', 'test_spatial_algebra.cpp'],
   'kinematics_jacobians_chain': ['test_jacobians_chain.cpp', 'test_jacobians_chain_closed_form.cpp'],
@@ -15,7 +15,7 @@ kinematics_tests = {
   'kinematics_odr': ['test_odr_a.cpp', 'test_odr_b.cpp'],
 }
 foreach name, sources : kinematics_tests
-  test(name, executable(name, sources, override_options: kinematics_build, link_with: test_main,
+  test(name, executable(name, sources, override_options: test_build, link_with: test_main,
     dependencies: test_deps, cpp_args: test_args),
     suite: 'kinematics', timeout: 300)
 endforeach
@@ -27,7 +27,7 @@ endforeach
 if urdfdom_dep.found()
   default_simd = cpp.get_define('__AVX2__', args: get_option('cpp_args')) != '' ? '1' : '0'
   foreach name, source : {'kinematics_vector_path': 'test_vector_path.cpp', 'kinematics_vector_path_tree': 'test_vector_path_tree.cpp'}
-    test(name, executable(name, source, override_options: kinematics_build, link_with: test_main,
+    test(name, executable(name, source, override_options: test_build, link_with: test_main,
       dependencies: [test_deps, predik_urdf_dep], cpp_args: test_args + ['-DPREDIK_EXPECT_SIMD=' + default_simd]),
       suite: 'kinematics', timeout: 300)
   endforeach
@@ -44,7 +44,7 @@ if urdfdom_dep.found()
       'kinematics_no_malloc_avx2': ['test_no_malloc.cpp'],
     }
     foreach name, sources : avx2_tests
-      test(name, executable(name, sources, override_options: kinematics_build, link_with: test_main,
+      test(name, executable(name, sources, override_options: test_build, link_with: test_main,
         dependencies: [test_deps, predik_urdf_dep],
         cpp_args: test_args + ['-mavx2', '-DPREDIK_EXPECT_SIMD=1']), suite: 'kinematics', timeout: 300)
     endforeach

@@ -75,8 +75,8 @@ template <class Scalar, int NV = Eigen::Dynamic>
 struct IkSettings {
   using Values = JointValues<Scalar, NV>;
   JacobianPrediction jacobian_prediction = JacobianPrediction::second_order;
-  bool eliminate_slack =
-      false;               ///< substitute s = J_hat qdot - b into the cost (task sets: eliminate_slack(tasks(...)))
+  /// substitute s = J_hat qdot - b into the cost (task sets: eliminate_slack(tasks(...)))
+  bool eliminate_slack = false;
   bool warm_start = true;  ///< warm-start each solve from the previous working set
   /// Diagonal weights of the cost; empty means zero. posture: q_ref of the posture term (empty: zero).
   Values posture_weight{}, posture{}, velocity_weight{}, acceleration_weight{}, jerk_weight{};
