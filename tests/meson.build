@@ -8,6 +8,13 @@ test_args = ['-DPREDIK_SOURCE_DIR="' + meson.project_source_root() + '"']
 # examples hold, and their tests run it. The sanitizer pass (-O0) keeps its level, except where a
 # fragment says otherwise (tests/qp/meson.build).
 test_build = get_option('b_sanitize') == 'none' ? ['optimization=1'] : []
+# The files of a program of several files build N at a time (meson's unity build: test_build + unityN):
+# files that test the same types instantiate much of the same code, and a chunk of two compiles in about
+# 1.1-1.6x the time of one file. The programs that check the one-definition rule across two files
+# (kinematics_odr, urdf_load, retarget_io) keep their files apart, and no chunk takes more than 15 s.
+unity2 = ['unity=on', 'unity_size=2']
+unity3 = ['unity=on', 'unity_size=3']
+unity4 = ['unity=on', 'unity_size=4']
 
 # One fragment per layer; each defines its own test executables.
 test('umbrella', executable('test_umbrella', 'test_umbrella.cpp', override_options: test_build, link_with: test_main, dependencies: test_deps, cpp_args: test_args))

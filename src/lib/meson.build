@@ -1,8 +1,7 @@
 # libpredik: the common double instantiations and the non-template functions,
-# compiled once (include/predik/config.hpp). One file per heavy instantiation,
-# so that the files build in parallel and none takes long.
-predik_lib_src = ['kinematic_tree.cpp', 'active_set_13_6.cpp', 'predictive_ik_euler.cpp', 'predictive_ik_explicit.cpp',
-                  'predictive_ik_newmark.cpp', 'predictive_ik_bspline.cpp', 'planar4_a.cpp', 'planar4_b.cpp',
+# compiled once (include/predik/config.hpp). The files build in parallel; instantiations that share most
+# of their code (the four parameterizations of one IK) are in one file.
+predik_lib_src = ['kinematic_tree.cpp', 'active_set_13_6.cpp', 'predictive_ik_tree.cpp', 'planar4.cpp',
                   'retarget.cpp', 'retarget_io.cpp', 'bvh.cpp', 'qp_json.cpp']
 predik_lib_deps = [predik_dep, dependency('nlohmann_json')]
 if urdfdom_dep.found()

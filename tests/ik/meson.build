@@ -9,7 +9,7 @@ ik_test_types = static_library('ik_test_types', 'ik_types_euler.cpp', 'ik_types_
   'ik_types_newmark.cpp', 'ik_types_bspline.cpp', 'ik_types_static_newmark.cpp',
   'ik_types_static_newmark_eliminated.cpp', 'ik_types_static_bspline.cpp',
   'ik_types_static_bspline_eliminated.cpp',
-  override_options: test_build, dependencies: test_deps, cpp_args: nomalloc_args)
+  override_options: test_build + unity4, dependencies: test_deps, cpp_args: nomalloc_args)
 ik_test_libs = [test_main, ik_test_types, test_solvers]
 test('ik_trajectory',
   executable('test_ik_trajectory', 'test_trajectory.cpp',
@@ -51,7 +51,7 @@ test('ik_noalloc',
 test('ik_static',
   executable('test_ik_static', 'test_ik_static.cpp', 'test_ik_static_equal.cpp', 'test_ik_static_tasks.cpp', 'test_ik_static_posture.cpp',
     'test_ik_static_one_step.cpp', 'test_ik_static_bspline.cpp', 'alloc_counter.cpp',
-    override_options: test_build,
+    override_options: test_build + unity4,
     link_with: ik_test_libs, dependencies: test_deps, cpp_args: nomalloc_args),
   suite: 'ik', timeout: 300)
 # its own executable: it counts the program's allocations (alloc_counter.cpp replaces the global operator new);
@@ -62,7 +62,7 @@ test('ik_static_limits',
     'test_ik_static_limits_bspline_jerk.cpp', 'test_ik_static_limits_bspline_position.cpp',
     'test_ik_static_limits_newmark.cpp', 'test_ik_static_limits_newmark_eliminated.cpp',
     'test_ik_static_limits_refused.cpp',
-    override_options: test_build,
+    override_options: test_build + unity3,
     link_with: ik_test_libs, dependencies: test_deps, cpp_args: nomalloc_args),
   suite: 'ik', timeout: 300)
 test('ik_jerk',

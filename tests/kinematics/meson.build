@@ -15,8 +15,8 @@ kinematics_tests = {
   'kinematics_odr': ['test_odr_a.cpp', 'test_odr_b.cpp'],
 }
 foreach name, sources : kinematics_tests
-  test(name, executable(name, sources, override_options: test_build, link_with: test_main,
-    dependencies: test_deps, cpp_args: test_args),
+  test(name, executable(name, sources, override_options: name == 'kinematics_odr' ? test_build : test_build + unity2,
+    link_with: test_main, dependencies: test_deps, cpp_args: test_args),
     suite: 'kinematics', timeout: 300)
 endforeach
 
@@ -44,7 +44,7 @@ if urdfdom_dep.found()
       'kinematics_no_malloc_avx2': ['test_no_malloc.cpp'],
     }
     foreach name, sources : avx2_tests
-      test(name, executable(name, sources, override_options: test_build, link_with: test_main,
+      test(name, executable(name, sources, override_options: test_build + unity2, link_with: test_main,
         dependencies: [test_deps, predik_urdf_dep],
         cpp_args: test_args + ['-mavx2', '-DPREDIK_EXPECT_SIMD=1']), suite: 'kinematics', timeout: 300)
     endforeach

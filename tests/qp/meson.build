@@ -9,7 +9,8 @@ nomalloc_args = test_args + ['-DEIGEN_RUNTIME_NO_MALLOC']
 test_solvers_light = static_library('test_solvers', 'test_solvers_13_6.cpp', 'test_solvers_12_6.cpp',
   'test_solvers_6_1.cpp', 'test_solvers_12_192.cpp', 'test_solvers_12_96.cpp', 'test_solvers_60_48.cpp',
   'test_solvers_17_11.cpp',
-  override_options: test_build,
+  # two per compiler call in the sanitizer pass only: a pair takes 18 s at -O1 (the sizes share little)
+  override_options: get_option('b_sanitize') == 'none' ? test_build : test_build + unity2,
   dependencies: test_deps, cpp_args: nomalloc_args)
 # The sizes the IK tests solve most of their QPs with, at -O1 in the sanitizer pass too: there they take
 # about 90 % of the run time of ik_static_limits, ik_static, ik_jerk and qp_guess, which run 2.5-3.5x
@@ -30,7 +31,7 @@ test('qp_nomalloc', test_qp_nomalloc, suite: 'qp')
 # (the tests that solve with ActiveSetSolver<double> link the compiled part, predik/config.hpp, and
 # the fixed-size solvers of test_solvers)
 test_qp_guess = executable('test_qp_guess', 'test_qp_warm_guess.cpp', 'test_qp_cold_guess.cpp',
-  override_options: test_build, link_with: [test_main, test_solvers], dependencies: [test_deps, predik_lib_dep], cpp_args: nomalloc_args)
+  override_options: test_build + unity2, link_with: [test_main, test_solvers], dependencies: [test_deps, predik_lib_dep], cpp_args: nomalloc_args)
 test('qp_guess', test_qp_guess, suite: 'qp', timeout: 300)
 # the warm guess's diagonal-H path: every remainder of the vector width, huge finite bounds
 # PREDIK_EXPECT_QP_AVX2: the kernel path the build must take (the default flags' AVX2 and FMA), checked by the test
@@ -48,8 +49,8 @@ if qp_avx2_check.compiled() and qp_avx2_check.returncode() == 0 and cpp.has_mult
 endif
 
 if nlopt_dep.found()
-  test_qp = executable('test_qp', 'test_qp_random.cpp', 'test_qp_invalid.cpp', 'test_qp_reference.cpp',
-    override_options: test_build, link_with: [test_main, test_solvers], dependencies: test_deps + [predik_lib_dep, qp_json_dep],
+  test_qp = executable('test_qp', 'test_qp_random.cpp', 'test_qp_reference.cpp', 'test_qp_invalid.cpp',
+    override_options: test_build + unity2, link_with: [test_main, test_solvers], dependencies: test_deps + [predik_lib_dep, qp_json_dep],
     cpp_args: nomalloc_args)
   test('qp', test_qp, suite: 'qp', timeout: 300)
 endif

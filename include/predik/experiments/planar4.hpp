@@ -5,7 +5,7 @@
 /// the tip of link 4 along a quadratic Bezier curve, with |qdot_i| <= 0.5 rad/s,
 /// solved by the standard IK (Euler), the explicit baseline [10], Newmark-beta
 /// and cubic B-splines. Used by `predik planar4`, the tests and the benchmarks;
-/// its four IKs are compiled in libpredik (src/lib/planar4_a.cpp, planar4_b.cpp).
+/// its four IKs are compiled in libpredik (src/lib/planar4.cpp).
 /// Not part of predik/predik.hpp.
 
 #include <Eigen/Core>
@@ -273,7 +273,7 @@ inline Metrics metrics(const Run& run) {
 
 }  // namespace predik::planar4
 
-#if PREDIK_EXTERN_TEMPLATES  // compiled once in libpredik (src/lib/planar4_a.cpp, planar4_b.cpp)
+#if PREDIK_EXTERN_TEMPLATES  // compiled once in libpredik (src/lib/planar4.cpp)
 namespace predik {
 extern template class PredictiveIK<planar4::Chain, Euler<double>, planar4::Solver>;
 extern template class PredictiveIK<planar4::Chain, ExplicitNextStep<double>, planar4::Solver>;

@@ -661,7 +661,7 @@ PredictiveIK(const Model&, Param, std::vector<Task<S>>)
 }  // namespace predik
 
 #include "predik/config.hpp"
-#if PREDIK_EXTERN_TEMPLATES  // compiled once in libpredik (src/lib/predictive_ik_*.cpp)
+#if PREDIK_EXTERN_TEMPLATES  // compiled once in libpredik (src/lib/predictive_ik_tree.cpp)
 #include "predik/multibody/kinematic_tree.hpp"
 #include "predik/qp/active_set.hpp"
 #include "predik/trajectory/trajectory.hpp"
