@@ -4,12 +4,14 @@
 # -O1 in the optimized pass (test_build, tests/meson.build); the sanitizer pass compiles at -O0 (a third of
 # the compile time of -O1)
 # The IK types that several test programs build (ik_test_types.hpp, ik_static_common.hpp), compiled once,
-# one type per file, with Eigen's malloc check as every test file of tests/ik (nomalloc_args, tests/qp)
+# one type per file, with Eigen's malloc check as every test file of tests/ik (nomalloc_args, tests/qp);
+# the files build four at a time (unity4, tests/meson.build): the run-time path's four types, then the
+# static path's four, each group in 1.1-1.4x the time of one file (all eight at once in the sanitizer pass)
 ik_test_types = static_library('ik_test_types', 'ik_types_euler.cpp', 'ik_types_explicit.cpp',
   'ik_types_newmark.cpp', 'ik_types_bspline.cpp', 'ik_types_static_newmark.cpp',
   'ik_types_static_newmark_eliminated.cpp', 'ik_types_static_bspline.cpp',
   'ik_types_static_bspline_eliminated.cpp',
-  override_options: test_build + unity4, dependencies: test_deps, cpp_args: nomalloc_args)
+  override_options: test_build + (unity_san ? unity8 : unity4), dependencies: test_deps, cpp_args: nomalloc_args)
 ik_test_libs = [test_main, ik_test_types, test_solvers]
 test('ik_trajectory',
   executable('test_ik_trajectory', 'test_trajectory.cpp',
@@ -51,7 +53,7 @@ test('ik_noalloc',
 test('ik_static',
   executable('test_ik_static', 'test_ik_static.cpp', 'test_ik_static_equal.cpp', 'test_ik_static_tasks.cpp', 'test_ik_static_posture.cpp',
     'test_ik_static_one_step.cpp', 'test_ik_static_bspline.cpp', 'alloc_counter.cpp',
-    override_options: test_build + unity4,
+    override_options: test_build + (unity_san ? unity8 : unity4),
     link_with: ik_test_libs, dependencies: test_deps, cpp_args: nomalloc_args),
   suite: 'ik', timeout: 300)
 # its own executable: it counts the program's allocations (alloc_counter.cpp replaces the global operator new);
@@ -62,7 +64,7 @@ test('ik_static_limits',
     'test_ik_static_limits_bspline_jerk.cpp', 'test_ik_static_limits_bspline_position.cpp',
     'test_ik_static_limits_newmark.cpp', 'test_ik_static_limits_newmark_eliminated.cpp',
     'test_ik_static_limits_refused.cpp',
-    override_options: test_build + unity3,
+    override_options: test_build + (unity_san ? unity5 : unity3),
     link_with: ik_test_libs, dependencies: test_deps, cpp_args: nomalloc_args),
   suite: 'ik', timeout: 300)
 test('ik_jerk',

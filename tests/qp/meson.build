@@ -11,7 +11,7 @@ test_solvers_light = static_library('test_solvers', 'test_solvers_13_6.cpp', 'te
   'test_solvers_17_11.cpp',
   # two per compiler call in the sanitizer pass only: a pair takes 18 s at -O1 (the sizes share little)
   override_options: get_option('b_sanitize') == 'none' ? test_build : test_build + unity2,
-  dependencies: test_deps, cpp_args: nomalloc_args)
+  dependencies: test_deps, cpp_args: nomalloc_args + ['-DPREDIK_TEST_SOLVERS_LIBRARY'])
 # The sizes the IK tests solve most of their QPs with, at -O1 in the sanitizer pass too: there they take
 # about 90 % of the run time of ik_static_limits, ik_static, ik_jerk and qp_guess, which run 2.5-3.5x
 # faster (37 s against 102 s in all) for 7 s more compile time per file. Linked before the others: a
@@ -20,7 +20,7 @@ test_solvers_light = static_library('test_solvers', 'test_solvers_13_6.cpp', 'te
 test_solvers_hot = static_library('test_solvers_hot', 'test_solvers_dynamic.cpp', 'test_solvers_60_240.cpp',
   'test_solvers_60_144.cpp', 'test_solvers_60_192.cpp',
   override_options: ['optimization=1'],
-  dependencies: test_deps, cpp_args: nomalloc_args)
+  dependencies: test_deps, cpp_args: nomalloc_args + ['-DPREDIK_TEST_SOLVERS_LIBRARY'])
 test_solvers = [test_solvers_hot, test_solvers_light]
 
 test_qp_nomalloc = executable('test_qp_nomalloc', 'test_qp_nomalloc.cpp',

@@ -9,6 +9,9 @@
 #endif
 #include "predik/qp/active_set.hpp"
 
+// The library's own files (PREDIK_TEST_SOLVERS_LIBRARY, tests/qp/meson.build) each define one of these types
+// and skip the declarations of the others: each costs g++ about 0.1 s of instantiating the class.
+#ifndef PREDIK_TEST_SOLVERS_LIBRARY
 namespace predik {
 extern template class ActiveSetSolver<double>;
 // the fixed sizes of the static IK tests (13, 6: the Newmark QP of a 7-joint arm with a 6-D pose task)
@@ -25,3 +28,4 @@ extern template class ActiveSetSolver<double, 60, 48>;
 // the static Newmark IK of test_ik_static_tasks.cpp (6 joints; 2 + 3 + 6 task rows, one slack each)
 extern template class ActiveSetSolver<double, 17, 11>;
 }  // namespace predik
+#endif

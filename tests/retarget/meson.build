@@ -14,7 +14,7 @@ if urdfdom_dep.found()
   test_retarget_nomalloc = executable('test_retarget_nomalloc',
     'test_retarget_nomalloc.cpp', 'test_retarget_nomalloc_run.cpp', 'test_retarget_nomalloc_methods.cpp',
     'test_retarget_nomalloc_newmark.cpp',
-    override_options: test_build + unity2, link_with: [test_main, test_solvers], dependencies: [test_deps, predik_urdf_dep], cpp_args: test_args)
+    override_options: test_build + (unity_san ? unity4 : unity2), link_with: [test_main, test_solvers], dependencies: [test_deps, predik_urdf_dep], cpp_args: test_args)
   test('retarget_nomalloc', test_retarget_nomalloc, suite: 'retarget')
 endif
 
