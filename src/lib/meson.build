@@ -1,26 +1,29 @@
 # libpredik: the common double instantiations and the non-template functions,
 # compiled once (include/predik/config.hpp). The files build in parallel; instantiations that share most
 # of their code (the four parameterizations of one IK) are in one file.
-predik_lib_src = ['kinematic_tree.cpp', 'active_set_13_6.cpp', 'predictive_ik_tree.cpp', 'planar4.cpp',
+predik_lib_src = ['active_set_13_6.cpp', 'predictive_ik_tree.cpp', 'planar4.cpp',
                   'retarget.cpp', 'retarget_io.cpp', 'bvh.cpp', 'qp_json.cpp']
+# The parts the tests run hardest, at -O1 at least (predik_o1_part): in an unoptimized build (the test
+# command's sanitizer pass) they run 1.3-2x faster for a few seconds more of compile time each: the
+# active-set solver with run-time sizes (thousands of QPs; 10 s more), the URDF reader and the tree's
+# kinematics (test_urdf_hostile's 100,000-link files: 26.5 s -> 16.7 s; retarget 31.8 s -> 26.2 s;
+# 2.9 s and 6.6 s more).
+predik_o1_src = ['active_set.cpp', 'kinematic_tree.cpp']
 predik_lib_deps = [predik_dep, dependency('nlohmann_json')]
 if urdfdom_dep.found()
-  predik_lib_src += 'urdf.cpp'
+  predik_o1_src += 'urdf.cpp'
   predik_lib_deps += predik_urdf_dep
 endif
 if nlopt_dep.found()
   predik_lib_src += 'nlopt_slsqp.cpp'
   predik_lib_deps += predik_nlopt_dep
 endif
-# The active-set solver with run-time sizes, at -O1 at least: in an unoptimized build (the test command's
-# sanitizer pass) the test programs that solve thousands of QPs through it run about twice as fast, for 10 s
-# more of compile time.
-predik_qp_part = static_library('predik_qp', 'active_set.cpp',
+predik_o1_part = static_library('predik_o1', predik_o1_src,
   override_options: get_option('optimization') == '0' ? ['optimization=1'] : [],
   cpp_args: ['-DPREDIK_SEPARATE_COMPILATION=1'],
   dependencies: predik_lib_deps)
 predik_lib = static_library('predik', predik_lib_src,
-  link_whole: predik_qp_part,
+  link_whole: predik_o1_part,
   cpp_args: ['-DPREDIK_SEPARATE_COMPILATION=1'],
   dependencies: predik_lib_deps,
   install: get_option('install_cpp'))
