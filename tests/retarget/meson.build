@@ -11,6 +11,8 @@ if urdfdom_dep.found()
 endif
 
 if urdfdom_dep.found()
+  # in this order: in one unity chunk (the sanitizer pass) an extern template declaration of
+  # test_retarget_nomalloc_run.cpp must precede the definitions of the last two files
   test_retarget_nomalloc = executable('test_retarget_nomalloc',
     'test_retarget_nomalloc.cpp', 'test_retarget_nomalloc_run.cpp', 'test_retarget_nomalloc_methods.cpp',
     'test_retarget_nomalloc_newmark.cpp',
