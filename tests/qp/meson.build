@@ -10,7 +10,7 @@ test_solvers_light = static_library('test_solvers', 'test_solvers_13_6.cpp', 'te
   'test_solvers_6_1.cpp', 'test_solvers_12_192.cpp', 'test_solvers_12_96.cpp', 'test_solvers_60_48.cpp',
   'test_solvers_17_11.cpp',
   # two per compiler call in the sanitizer pass only: a pair takes 18 s at -O1 (the sizes share little)
-  override_options: get_option('b_sanitize') == 'none' ? test_build : test_build + unity2,
+  override_options: test_build + (unity_san ? unity2 : []),
   dependencies: test_deps, cpp_args: nomalloc_args + ['-DPREDIK_TEST_SOLVERS_LIBRARY'])
 # The sizes the IK tests solve most of their QPs with, at -O1 in the sanitizer pass too: there they take
 # about 90 % of the run time of ik_static_limits, ik_static, ik_jerk and qp_guess, which run 2.5-3.5x
